@@ -1,0 +1,68 @@
+# Thin front end over CMake/ctest and scripts/. `make help` lists the targets.
+BUILD   ?= build
+JOBS    ?= $(shell nproc)
+OUT     ?= out
+CMAKE_FLAGS ?=
+TVR      = $(BUILD)/ref/tvr
+TVR_SIM  = $(BUILD)/tb/tvr-sim
+ENGINE   = data/engine.256x256x110
+BRAIN    = data/brain.256x256x109
+
+.PHONY: all build deps data test test-fast lint sim wave synth demo bench help clean
+
+all: build
+
+help:
+	@echo "make            build the reference (tvr), the testbench (tvr-sim) and the tests into $(BUILD)/"
+	@echo "make test       install what is missing, fetch the volumes, build, run every test (ctest)"
+	@echo "make test-fast  the tests without the [slow] set"
+	@echo "make lint       verilator --lint-only -Wall on every module, and Yosys reads the core"
+	@echo "make sim        one frame of the engine CT through the RTL, compared with the reference"
+	@echo "make wave       an FST trace of a small frame and a GTKWave save file"
+	@echo "make synth      synthesis and place-and-route for iCE40, ECP5 and Xilinx 7: a table"
+	@echo "make demo       render the engine CT and the MRI head (PNG files in $(OUT)/), RTL check"
+	@echo "make bench      cycle counts and software wall times, as tables"
+
+deps:
+	@scripts/setup-deps.sh
+
+data: deps
+	@scripts/fetch-data.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+	@echo "built: $(TVR), $(TVR_SIM)"
+
+test: data build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+test-fast: deps build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE slow
+
+lint: deps
+	@scripts/lint.sh
+
+sim: data build
+	@mkdir -p $(OUT)
+	$(TVR_SIM) render $(ENGINE) --azimuth 30 --elevation 20 --mode firsthit --threshold 60 \
+	  --shading phong --viewport 256x256 --out $(OUT)/sim-engine.png
+	@echo "sim: RTL image $(OUT)/sim-engine.png (reference and diff images beside it on a mismatch)"
+
+wave: build
+	@scripts/wave.sh $(BUILD) $(OUT)
+
+synth:
+	@scripts/setup-deps.sh --synth
+	@scripts/synth.sh
+
+demo: data build
+	@scripts/demo.sh $(BUILD) $(OUT)
+
+bench: data build
+	@scripts/bench.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,12 @@
+// The float "ideal" renderer, only for measuring quality (--stats): the same view and mode with
+// continuous rays, real-valued operators, normals and shading, straight into the viewport.
+#pragma once
+#include "tvr/base_plane.h"
+#include "tvr/view.h"
+#include "tvr/volume.h"
+
+namespace tvr {
+Image ideal_render(const Volume& vol, const View& view, const RenderOptions& options);
+// PSNR in dB of a against b over the rgb channels (inf when identical).
+double psnr(const Image& a, const Image& b);
+}  // namespace tvr

@@ -1,0 +1,54 @@
+// The orthographic view and the render options, and make_frame_config(): the host-side maths
+// (axes, template lines, base plane, warp, light and view vectors, LUTs) that turns them into
+// the FrameConfig both the reference and the RTL render from.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "tvr/frame_config.h"
+#include "tvr/volume.h"
+
+namespace tvr {
+
+// World coordinates: voxel (x,y,z) centre at (x*sx, y*sy, z*sz).
+struct View {
+  std::optional<glm::dvec3> vrp;               // default: the volume's centre
+  glm::dvec3 vpn{0, 0, 1};                     // towards the viewer
+  glm::dvec3 vup{0, 1, 0};
+  std::optional<std::array<double, 4>> window;  // umin, umax, vmin, vmax; default: fits the volume
+  int viewport_w = 256, viewport_h = 256;
+};
+
+// --azimuth/--elevation (degrees) as VPN and VUP: azimuth about +y from +z, elevation towards +y.
+void view_from_angles(double azimuth_deg, double elevation_deg, View& view);
+
+enum class TemplateMethod { Calculus, Projections };
+
+struct RenderOptions {
+  Mode mode = Mode::FirstHit;
+  uint32_t lanes = 4;                 // P
+  bool leap = true;
+  TemplateMethod template_method = TemplateMethod::Calculus;
+  int threshold = 60;                 // firsthit
+  double opacity_limit = 0.95;        // composite early termination; 1 = off
+  std::array<uint32_t, 256> tf{};     // RGBA8 transfer function (composite, shading colour)
+  bool tf_set = false;
+  bool shade = false;
+  NormalMethod normals = NormalMethod::Polygon;
+  int smooth_k = 0;                   // 0, 3, 5
+  double smooth_thr = 0.8;            // cos of the largest angle between averaged normals
+  int max_jump = 4;
+  glm::dvec3 light{0, 0, 1};          // towards the light, world; default: from the viewer
+  bool light_set = false;
+  double ka = 0.2, kd = 0.8, ks = 0.3, shininess = 16;
+  bool bilinear = true;
+};
+
+// Throws tvr::Error on a degenerate view (zero VPN, VUP parallel to VPN, empty window, zero or
+// too large viewport) or options out of range.
+FrameConfig make_frame_config(const Volume& volume, const View& view, const RenderOptions& options);
+
+}  // namespace tvr
