@@ -10,6 +10,13 @@
 
 namespace tvr {
 
+struct View;
+struct ViewBasis;
+struct RenderOptions;
+// Host maths: light and view vectors in the (a,b,k) frame, normal scales from the spacing,
+// ka/kd/ks, smoothing threshold, spec and rsqrt LUTs; cfg's axes must be set.
+void configure_shading(FrameConfig& cfg, const Volume& vol, const ViewBasis& basis, const RenderOptions& options);
+
 using Normal = std::array<int32_t, 3>;  // (a, b, k) frame
 
 // The shared normaliser: a non-zero integer vector -> unit Q1.14.

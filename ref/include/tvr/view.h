@@ -47,6 +47,15 @@ struct RenderOptions {
   bool bilinear = true;
 };
 
+// The view's frame: n = VPN/|VPN|, u = (VUP x n)/|VUP x n|, v = n x u; the VRP (default the
+// volume centre) and the window (default: the volume's projected bounding box, centred, widened
+// to the viewport's aspect ratio so pixels are square). Throws tvr::Error when degenerate.
+struct ViewBasis {
+  glm::dvec3 n, u, v, vrp;
+  std::array<double, 4> window;  // umin, umax, vmin, vmax
+};
+ViewBasis view_basis(const Volume& volume, const View& view);
+
 // Throws tvr::Error on a degenerate view (zero VPN, VUP parallel to VPN, empty window, zero or
 // too large viewport) or options out of range.
 FrameConfig make_frame_config(const Volume& volume, const View& view, const RenderOptions& options);
