@@ -88,6 +88,7 @@ package tvr_pkg;
   localparam logic [7:0] ErrViewport = 8'd4;  // W or H 0 or above 1024
   localparam logic [7:0] ErrMode     = 8'd5;  // mode > 4, smooth_k not 0/3/5, max_jump 0, shading a mode without a surface
   localparam logic [7:0] ErrAxes     = 8'd6;  // k_axis = 3
+  localparam logic [7:0] ErrParam    = 8'd7;  // opacity, smoothing threshold, light/view, scales or ka/kd/ks out of range
 
   // The frame configuration as the registers hold it.
   typedef struct packed {
@@ -136,5 +137,21 @@ package tvr_pkg;
     logic [9:0]  idx;
     logic [31:0] data;
   } lut_wr_t;
+
+  // Ray-casting datapath beats (tvr_leap_traverser / tvr_brick_scan -> tvr_addr_unit ->
+  // tvr_compositor / tvr_brick_scan). The lane masks and voxels travel beside the beat, as
+  // Lanes-wide vectors.
+  localparam logic [1:0] BeatSample = 2'd0;  // P voxels (lanes in the mask) at step s
+  localparam logic [1:0] BeatLeap   = 2'd1;  // n steps leaped through empty bricks
+  localparam logic [1:0] BeatEnd    = 2'd2;  // bundle ends: emit the alive lanes' pixels
+
+  typedef struct packed {
+    logic [1:0]         kind;   // BeatSample, BeatLeap, BeatEnd
+    logic               last;   // END: last bundle of the frame; scan: last beat of a brick
+    logic [8:0]         s;      // step
+    logic signed [10:0] a;      // lane 0's a (lane l: a + l); scan: x of lane 0
+    logic [8:0]         b, k;   // scan: y, z
+    logic [8:0]         n;      // LEAP: steps
+  } ray_beat_t;
 
 endpackage

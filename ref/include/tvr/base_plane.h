@@ -1,6 +1,7 @@
 // Images between the stages: the base-plane image (ray results in raster order of the base
 // plane) and the output image (viewport or slice).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -6,7 +6,10 @@
 #include "tvr/volume.h"
 
 namespace tvr {
-Image ideal_render(const Volume& vol, const View& view, const RenderOptions& options);
+// How the ideal rays sample the volume.
+enum class IdealSampling { Trilinear, Nearest };
+Image ideal_render(const Volume& vol, const View& view, const RenderOptions& options,
+                   IdealSampling sampling = IdealSampling::Trilinear);
 // PSNR in dB of a against b over the rgb channels (inf when identical).
 double psnr(const Image& a, const Image& b);
 }  // namespace tvr

@@ -29,7 +29,8 @@ struct Volume {
   }
 };
 
-enum class SampleType { UInt8, UInt16, Int16 };
+// Sample types of the files (NRRD uchar/signed char/ushort/short, MET_UCHAR/MET_CHAR/..., raw --type).
+enum class SampleType { UInt8, UInt16, Int16, Int8 };
 
 // How to read a volume; the fields a format's header gives are taken from the header.
 struct VolumeOptions {
@@ -39,18 +40,29 @@ struct VolumeOptions {
   std::optional<std::array<double, 2>> window_level;  // --window-level W,L (16-bit data)
   std::optional<std::string> preset;             // --window-level preset name, e.g. ct-bone
   bool big_endian = false;                       // raw 16-bit byte order (--endian big)
+  bool phantom = false;                          // `source` names a phantom, not a file
 };
 
 // Loads `source`: a file (raw with options or NAME.XxYxZ naming, .nrrd/.nhdr, .mhd/.mha, .den)
 // or a phantom "shepp-logan|sphere|box|torus|slab[:SIZE]" when `phantom` is true.
 // Throws tvr::Error naming the file and the problem. Dims above kMaxDim are an error.
+// Samples other than uint8 are mapped to 8 bits by window_level_map() with the window given
+// (window_level W,L, or a preset: ct-bone 2000,500; ct-soft 400,40; ct-lung 1500,-600;
+// mr or auto: auto_window_level()); with none given, auto_window_level(). uint8 samples are kept
+// as they are unless a window is given. Formats and errors: ref/README.md, "Volume input".
 Volume load_volume(const std::string& source, const VolumeOptions& options);
 
 // The built-in phantoms (phantom.cpp): "shepp-logan", "sphere", "box", "torus", "slab",
 // optionally ":SIZE" (default 64); throws tvr::Error on an unknown name or size.
 Volume make_phantom(const std::string& spec);
 
-// 16-bit -> 8-bit: out = clamp(round((v - (L - W/2)) * 255 / W), 0, 255).
+// 16-bit -> 8-bit: out = clamp(floor((v - (L - W/2)) * 255 / W + 1/2), 0, 255);
+// W <= 0 gives a step: v >= L -> 255, else 0.
 uint8_t window_level_map(double value, double window, double level);
+
+// The automatic window {W, L} of a set of samples: with s the samples sorted ascending and n
+// their count, lo = s[(n-1)/100], hi = s[(n-1)*99/100] (integer division: the 1st and 99th
+// percentiles), W = max(hi - lo, 1), L = (lo + hi) / 2; so lo maps to 0 and hi to 255.
+std::array<double, 2> auto_window_level(const std::vector<int32_t>& samples);
 
 }  // namespace tvr

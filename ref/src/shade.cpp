@@ -1,0 +1,241 @@
+// tvr::Shade and the shading host maths (ref/README.md section 8): five-polygon or gradient
+// normals on the base-plane image, the shared Q1.14 normaliser, KxK smoothing, Phong.
+// Twin: rtl/tvr_shade.sv (with rtl/tvr_normalize.sv).
+#include "tvr/shade.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tvr/error.h"
+#include "tvr/view.h"
+
+namespace tvr {
+
+namespace {
+
+constexpr int64_t kOne = 16384;  // 1.0 in Q1.14
+
+int32_t to_q14(double x) { return int32_t(std::lround(x * double(kOne))); }
+
+uint32_t to_u18(double k, const char* name) {
+  if (!(k >= 0.0 && k <= 1.0)) throw Error(std::string("shading: ") + name + " = " + std::to_string(k) + " is out of range (0 .. 1)");
+  return uint32_t(std::lround(k * 256.0));
+}
+
+// (a, b, k) components of a world vector.
+std::array<double, 3> permute(const glm::dvec3& w, uint32_t k_axis) {
+  return {w[(k_axis + 1) % 3], w[(k_axis + 2) % 3], w[k_axis]};
+}
+
+int64_t dot3(const Normal& p, const Normal& q) {
+  return int64_t(p[0]) * q[0] + int64_t(p[1]) * q[1] + int64_t(p[2]) * q[2];
+}
+
+struct Vec64 {
+  int64_t c[3];
+};
+
+Vec64 cross(const Vec64& p, const Vec64& q) {
+  return {{p.c[1] * q.c[2] - p.c[2] * q.c[1], p.c[2] * q.c[0] - p.c[0] * q.c[2], p.c[0] * q.c[1] - p.c[1] * q.c[0]}};
+}
+
+}  // namespace
+
+void configure_shading(FrameConfig& cfg, const Volume& vol, const ViewBasis& basis, const RenderOptions& options) {
+  if (cfg.k_axis > 2) throw Error("shading: k_axis = " + std::to_string(cfg.k_axis) + " is not an axis (set the axes first)");
+  if (options.shade && options.mode != Mode::FirstHit && options.mode != Mode::Composite)
+    throw Error("shading: needs a surface, mode must be firsthit or composite");
+  if (options.smooth_k != 0 && options.smooth_k != 3 && options.smooth_k != 5)
+    throw Error("shading: smoothing kernel " + std::to_string(options.smooth_k) + " is not 0, 3 or 5");
+  if (!(options.smooth_thr >= -1.0 && options.smooth_thr <= 1.0))
+    throw Error("shading: smoothing threshold cos = " + std::to_string(options.smooth_thr) + " is out of range (-1 .. 1)");
+  if (options.max_jump < 1 || options.max_jump > 15)
+    throw Error("shading: max jump " + std::to_string(options.max_jump) + " is out of range (1 .. 15)");
+  if (!(options.shininess >= 0.0 && options.shininess <= 1e6))
+    throw Error("shading: shininess " + std::to_string(options.shininess) + " is out of range (0 .. 1e6)");
+  for (double s : vol.spacing)
+    if (!(s > 0.0 && std::isfinite(s))) throw Error("shading: volume " + vol.name + " has a spacing that is not positive");
+
+  cfg.shade = options.shade;
+  cfg.normals = options.normals;
+  cfg.smooth_k = uint32_t(options.smooth_k);
+  cfg.smooth_thr = to_q14(options.smooth_thr);
+  cfg.max_jump = uint32_t(options.max_jump);
+  cfg.ka = to_u18(options.ka, "ka");
+  cfg.kd = to_u18(options.kd, "kd");
+  cfg.ks = to_u18(options.ks, "ks");
+
+  // Per-axis scales: polygon differences to world units (spacing / max), gradients to world
+  // units (min / spacing), both U1.8 so that the larger factor is 256.
+  const std::array<double, 3> sp = permute(glm::dvec3(vol.spacing[0], vol.spacing[1], vol.spacing[2]), cfg.k_axis);
+  const double smax = std::max({sp[0], sp[1], sp[2]}), smin = std::min({sp[0], sp[1], sp[2]});
+  for (int c = 0; c < 3; ++c) {
+    cfg.normal_scale[c] = uint32_t(std::clamp<long>(std::lround(256.0 * sp[c] / smax), 1, 256));
+    cfg.gradient_scale[c] = uint32_t(std::clamp<long>(std::lround(256.0 * smin / sp[c]), 1, 256));
+  }
+
+  // V = n (towards the viewer), L towards the light (default: the viewer), world directions.
+  glm::dvec3 light = basis.n;
+  if (options.light_set) {
+    const double len = glm::length(options.light);
+    if (!(len > 1e-12) || !std::isfinite(len)) throw Error("shading: light direction is zero");
+    light = options.light / len;
+  }
+  const std::array<double, 3> v = permute(basis.n, cfg.k_axis), l = permute(light, cfg.k_axis);
+  for (int c = 0; c < 3; ++c) {
+    cfg.view[c] = to_q14(v[c]);
+    cfg.light[c] = to_q14(l[c]);
+  }
+  cfg.spec = make_spec_lut(options.shininess);
+  cfg.rsqrt = make_rsqrt_lut();
+}
+
+Normal normalize_q14(const Normal& n, const std::array<uint32_t, kRsqrtLutSize>& rsqrt) {
+  int64_t v[3] = {n[0], n[1], n[2]};
+  int64_t m = 0;
+  for (int64_t c : v) m = std::max(m, c < 0 ? -c : c);
+  if (m == 0) return {0, 0, 0};
+  // Bring the largest magnitude into [2^11, 2^12) by one shift of all components.
+  if (m < (1 << 11)) {
+    int sh = 0;
+    while ((m << sh) < (1 << 11)) ++sh;
+    for (int64_t& c : v) c *= int64_t(1) << sh;
+  } else if (m >= (1 << 12)) {
+    int sh = 0;
+    while ((m >> sh) >= (1 << 12)) ++sh;
+    for (int64_t& c : v) c >>= sh;
+  }
+  int64_t r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  // One more halving brings r = N.N into the table's range [2^22, 2^24).
+  if (r >= (int64_t(1) << 24)) {
+    for (int64_t& c : v) c >>= 1;
+    r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  }
+  const int64_t idx = std::clamp<int64_t>((r >> 15) - 128, 0, kRsqrtLutSize - 1);
+  const int64_t k = rsqrt[size_t(idx)];
+  Normal out;
+  for (int c = 0; c < 3; ++c) out[c] = int32_t((v[c] * k + (1 << 15)) >> 16);
+  return out;
+}
+
+std::vector<Normal> Shade::normals(const BasePlaneImage& bp, const Volume& vol) const {
+  const int w = bp.w, h = bp.h;
+  std::vector<Normal> out(size_t(w) * h, Normal{0, 0, 0});
+  const Normal view{cfg_.view[0], cfg_.view[1], cfg_.view[2]};
+
+  if (cfg_.normals == NormalMethod::Gradient) {
+    const int ax = int((cfg_.k_axis + 1) % 3), bx = int((cfg_.k_axis + 2) % 3), kx = int(cfg_.k_axis);
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c) {
+        const BpPixel& p = bp.at(c, r);
+        if (!p.hit()) continue;
+        // Hit voxel in (x, y, z) and the central differences along a, b, k.
+        std::array<int, 3> xyz{};
+        xyz[ax] = p.hit_a;
+        xyz[bx] = p.hit_b;
+        xyz[kx] = p.hit_k;
+        const int axis[3] = {ax, bx, kx};
+        Normal g;
+        for (int d = 0; d < 3; ++d) {
+          std::array<int, 3> lo = xyz, hi = xyz;
+          --lo[axis[d]];
+          ++hi[axis[d]];
+          const int diff = int(vol.at_or_zero(hi[0], hi[1], hi[2])) - int(vol.at_or_zero(lo[0], lo[1], lo[2]));
+          g[d] = -diff * int32_t(cfg_.gradient_scale[d]);
+        }
+        out[size_t(r) * w + c] = (g[0] | g[1] | g[2]) ? normalize_q14(g, cfg_.rsqrt) : view;
+      }
+    return out;
+  }
+
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const BpPixel& p = bp.at(c, r);
+      if (!p.hit()) continue;
+      // E, N, W, S: scaled hit-position differences, valid when hit and close in depth.
+      static const int kDc[4] = {1, 0, -1, 0}, kDr[4] = {0, 1, 0, -1};
+      Vec64 d[4];
+      bool ok[4];
+      for (int q = 0; q < 4; ++q) {
+        const int cq = c + kDc[q], rq = r + kDr[q];
+        ok[q] = false;
+        d[q] = {{0, 0, 0}};
+        if (cq < 0 || rq < 0 || cq >= w || rq >= h) continue;
+        const BpPixel& o = bp.at(cq, rq);
+        if (!o.hit() || std::abs(int(o.depth) - int(p.depth)) > int(cfg_.max_jump)) continue;
+        ok[q] = true;
+        d[q] = {{(int64_t(o.hit_a) - p.hit_a) * cfg_.normal_scale[0], (int64_t(o.hit_b) - p.hit_b) * cfg_.normal_scale[1],
+                 (int64_t(o.hit_k) - p.hit_k) * cfg_.normal_scale[2]}};
+      }
+      Vec64 sum{{0, 0, 0}};
+      auto add = [&](const Vec64& x) {
+        for (int i = 0; i < 3; ++i) sum.c[i] += x.c[i];
+      };
+      for (int q = 0; q < 4; ++q)
+        if (ok[q] && ok[(q + 1) % 4]) add(cross(d[q], d[(q + 1) % 4]));
+      if (ok[0] && ok[1] && ok[2] && ok[3]) {
+        const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
+        const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
+        add(cross(ew, ns));
+      }
+      if (cfg_.view[2] < 0)
+        for (int64_t& x : sum.c) x = -x;
+      const Normal n{int32_t(sum.c[0]), int32_t(sum.c[1]), int32_t(sum.c[2])};
+      out[size_t(r) * w + c] = (n[0] | n[1] | n[2]) ? normalize_q14(n, cfg_.rsqrt) : view;
+    }
+  return out;
+}
+
+std::vector<Normal> Shade::smooth(const BasePlaneImage& bp, const std::vector<Normal>& n) const {
+  if (cfg_.smooth_k != 3 && cfg_.smooth_k != 5) return n;
+  const int w = bp.w, h = bp.h, half = int(cfg_.smooth_k) / 2;
+  std::vector<Normal> out = n;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      if (!bp.at(c, r).hit()) continue;
+      const Normal& np = n[size_t(r) * w + c];
+      Normal sum{0, 0, 0};
+      for (int dr = -half; dr <= half; ++dr)
+        for (int dc = -half; dc <= half; ++dc) {
+          const int cq = c + dc, rq = r + dr;
+          if (cq < 0 || rq < 0 || cq >= w || rq >= h || !bp.at(cq, rq).hit()) continue;
+          const Normal& nq = n[size_t(rq) * w + cq];
+          if ((dot3(nq, np) >> 14) < cfg_.smooth_thr) continue;
+          for (int i = 0; i < 3; ++i) sum[i] += nq[i];
+        }
+      if (sum[0] | sum[1] | sum[2]) out[size_t(r) * w + c] = normalize_q14(sum, cfg_.rsqrt);
+    }
+  return out;
+}
+
+uint32_t Shade::phong(uint32_t rgba, const Normal& n) const {
+  const Normal l{cfg_.light[0], cfg_.light[1], cfg_.light[2]}, v{cfg_.view[0], cfg_.view[1], cfg_.view[2]};
+  const int64_t ndl = dot3(n, l) >> 14, ndv = dot3(n, v) >> 14, ldv = dot3(l, v) >> 14;
+  const int64_t diff = std::max<int64_t>(0, ndl);
+  const int64_t rdv = ((2 * ndl * ndv) >> 14) - ldv;
+  const int64_t spec = cfg_.spec[size_t(std::min<int64_t>(255, std::max<int64_t>(0, rdv) >> 6))];
+  const int64_t lit = (int64_t(cfg_.ka) << 14) + int64_t(cfg_.kd) * diff;
+  const int64_t hl = (int64_t(cfg_.ks) * spec + 128) >> 8;
+  uint32_t out = rgba & 0xFF000000u;
+  for (int ch = 0; ch < 3; ++ch) {
+    const int64_t col = (rgba >> (8 * ch)) & 255;
+    out |= uint32_t(std::min<int64_t>(255, ((col * lit) >> 22) + hl)) << (8 * ch);
+  }
+  return out;
+}
+
+void Shade::run(BasePlaneImage& bp, const Volume& vol) const {
+  if (!cfg_.shade) return;
+  if (cfg_.mode != Mode::FirstHit && cfg_.mode != Mode::Composite)
+    throw Error("shade: shading needs a surface, mode must be firsthit or composite");
+  if (bp.w < 0 || bp.h < 0 || bp.px.size() != size_t(bp.w) * size_t(bp.h))
+    throw Error("shade: base-plane image size does not match its pixels");
+  if (cfg_.normals == NormalMethod::Gradient && vol.data.size() != vol.size())
+    throw Error("shade: volume " + vol.name + " has no data for gradient normals");
+  const std::vector<Normal> n = smooth(bp, normals(bp, vol));
+  for (size_t i = 0; i < bp.px.size(); ++i)
+    if (bp.px[i].hit()) bp.px[i].rgba = phong(bp.px[i].rgba, n[i]);
+}
+
+}  // namespace tvr

@@ -1,0 +1,23 @@
+// rtl.f: every file of the tvr core in compile order (paths relative to this file: verilator -F).
+// Read by scripts/lint.sh, tb/CMakeLists.txt (verilate) and Yosys. Waivers: rtl/tvr.vlt.
+tvr_pkg.sv
+// shared handshake cells
+tvr_fifo.sv
+tvr_skid.sv
+// ray-casting datapath
+tvr_template_gen.sv
+tvr_ray_dispatch.sv
+tvr_brick_scan.sv
+tvr_leap_traverser.sv
+tvr_addr_unit.sv
+tvr_compositor.sv
+tvr_raycaster.sv
+// shading, warp, slice
+tvr_normalize.sv
+tvr_shade.sv
+tvr_warp.sv
+tvr_slice.sv
+// registers, memory sharing, top
+tvr_csr.sv
+tvr_mem_arbiter.sv
+tvr_top.sv

@@ -1,0 +1,536 @@
+// tvr_csr: the register block of the core: an AXI4-Lite slave (12-bit addresses, 32-bit data)
+//   holding the frame configuration, the LUT write port, STATUS and the event counters.
+//   Register map: rtl/README.md and the Reg* localparams of tvr_pkg; the host side is
+//   ref/include/tvr/regmap.h (tvr::register_writes), the validation twin is
+//   tvr::FrameConfig::validate() (ref/src/frame_config.cpp).
+//   - Config registers keep only their defined bits (readback shows exactly those) and are
+//     write-protected while BUSY (the write answers SLVERR and changes nothing).
+//   - cfg_err_o: the code of the first failing check, in the order of FrameConfig::validate().
+//   - CTRL.START (bit 0) and CTRL.SCAN (bit 1) become one-cycle pulses when not BUSY.
+//   - LUT_DATA drives lut_wr_o for one cycle with the LUT_ADDR table/index, then index + 1.
+//   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
+//   - Counters clear at START and count while frame_i is high.
+//   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1.
+module tvr_csr #(
+  parameter int unsigned Lanes     = 4,
+  parameter int unsigned BrickLog2 = 3,
+  parameter int unsigned MaxBpW    = 512,
+  parameter int unsigned MaxBpH    = 512
+) (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  // AXI4-Lite slave
+  input  logic [11:0] s_axil_awaddr,
+  input  logic        s_axil_awvalid,
+  output logic        s_axil_awready,
+  input  logic [31:0] s_axil_wdata,
+  input  logic [3:0]  s_axil_wstrb,
+  input  logic        s_axil_wvalid,
+  output logic        s_axil_wready,
+  output logic [1:0]  s_axil_bresp,
+  output logic        s_axil_bvalid,
+  input  logic        s_axil_bready,
+  input  logic [11:0] s_axil_araddr,
+  input  logic        s_axil_arvalid,
+  output logic        s_axil_arready,
+  output logic [31:0] s_axil_rdata,
+  output logic [1:0]  s_axil_rresp,
+  output logic        s_axil_rvalid,
+  input  logic        s_axil_rready,
+  // to the sequencer and the stages
+  output tvr_pkg::cfg_t    cfg_o,
+  output tvr_pkg::lut_wr_t lut_wr_o,
+  output logic        start_o,         // pulse: CTRL.START while idle
+  output logic        scan_o,          // pulse: CTRL.SCAN while idle
+  output logic [7:0]  cfg_err_o,       // 0: configuration valid, else the error code
+  output logic        bricks_valid_o,
+  // from the sequencer
+  input  logic        busy_i,          // a frame or a scan is running
+  input  logic        frame_i,         // a frame is running (START to DONE): counters count
+  input  logic        frame_end_i,     // pulse: the frame ended (sets DONE)
+  input  logic [7:0]  frame_err_i,     // with frame_end_i: 0 or the error code
+  input  logic        scan_done_i,     // pulse: the brick map is built
+  // counter events, one cycle each
+  input  logic [3:0]  evt_samples_i,
+  input  logic        evt_leap_i,
+  input  logic [8:0]  evt_leap_steps_i,
+  input  logic        evt_early_term_i,
+  input  logic        evt_bundle_i,
+  input  logic        evt_stall_req_i,
+  input  logic        evt_stall_rsp_i,
+  input  logic        evt_stall_out_i,
+  input  logic        evt_pixel_i,
+  output logic        irq_o
+);
+
+  localparam int unsigned NumSlots = 64;  // 0x000 .. 0x0FC
+  localparam int unsigned NumCnt   = 10;  // 0x100 .. 0x124
+
+  // Defined bits of each configuration register (0: not a configuration register).
+  function automatic logic [31:0] reg_mask(input logic [5:0] idx);
+    logic [11:0] a;
+    a = {4'd0, idx, 2'd0};
+    unique case (a)
+      tvr_pkg::RegOp:        reg_mask = 32'h0000_0001;
+      tvr_pkg::RegVolDims:   reg_mask = 32'h00FF_FFFF;
+      tvr_pkg::RegVolSy:     reg_mask = 32'h0001_FFFF;
+      tvr_pkg::RegVolSz:     reg_mask = 32'h01FF_FFFF;
+      tvr_pkg::RegAxes:      reg_mask = 32'h0000_0013;
+      tvr_pkg::RegLineANum, tvr_pkg::RegLineADen, tvr_pkg::RegLineAInit,
+      tvr_pkg::RegLineBNum, tvr_pkg::RegLineBDen, tvr_pkg::RegLineBInit:
+                             reg_mask = 32'h0003_FFFF;
+      tvr_pkg::RegLineFlags: reg_mask = 32'h0000_0003;
+      tvr_pkg::RegBpI0, tvr_pkg::RegBpJ0, tvr_pkg::RegSmoothThr,
+      tvr_pkg::RegLightA, tvr_pkg::RegLightB, tvr_pkg::RegLightK,
+      tvr_pkg::RegViewA, tvr_pkg::RegViewB, tvr_pkg::RegViewK:
+                             reg_mask = 32'h0000_FFFF;
+      tvr_pkg::RegMode:      reg_mask = 32'h000F_F1F7;
+      tvr_pkg::RegThreshold: reg_mask = 32'h0000_00FF;
+      tvr_pkg::RegOpacity:   reg_mask = 32'h0001_FFFF;
+      tvr_pkg::RegNScale, tvr_pkg::RegGScale, tvr_pkg::RegKaKdKs:
+                             reg_mask = 32'h1FF7_FDFF;
+      tvr_pkg::RegBpSize, tvr_pkg::RegOutSize,
+      tvr_pkg::RegWarpM00, tvr_pkg::RegWarpM01, tvr_pkg::RegWarpM10, tvr_pkg::RegWarpM11,
+      tvr_pkg::RegWarpT0, tvr_pkg::RegWarpT1,
+      tvr_pkg::RegSliceOx, tvr_pkg::RegSliceOy, tvr_pkg::RegSliceOz,
+      tvr_pkg::RegSliceSx, tvr_pkg::RegSliceSy, tvr_pkg::RegSliceSz,
+      tvr_pkg::RegSliceTx, tvr_pkg::RegSliceTy, tvr_pkg::RegSliceTz:
+                             reg_mask = 32'hFFFF_FFFF;
+      tvr_pkg::RegLutAddr:   reg_mask = 32'h0003_03FF;
+      default:               reg_mask = 32'h0000_0000;
+    endcase
+  endfunction
+
+  // ---------------------------------------------------------------- AXI4-Lite write channel
+  logic        aw_hold_q, w_hold_q, bvalid_q;
+  logic [11:0] awaddr_q;
+  logic [31:0] wdata_q;
+  logic [3:0]  wstrb_q;
+  logic [1:0]  bresp_q;
+
+  assign s_axil_awready = !aw_hold_q;
+  assign s_axil_wready  = !w_hold_q;
+  assign s_axil_bvalid  = bvalid_q;
+  assign s_axil_bresp   = bresp_q;
+
+  logic        wr_fire;
+  logic [5:0]  wr_idx;
+  logic        wr_low, wr_ctrl, wr_lut_data, wr_cfg;
+  logic [31:0] wr_strb_mask;
+  assign wr_fire      = aw_hold_q && w_hold_q && !bvalid_q;
+  assign wr_idx       = awaddr_q[7:2];
+  assign wr_low       = awaddr_q[11:8] == 4'd0;
+  assign wr_ctrl      = wr_low && awaddr_q == tvr_pkg::RegCtrl;
+  assign wr_lut_data  = wr_low && awaddr_q == tvr_pkg::RegLutData;
+  assign wr_cfg       = wr_low && reg_mask(wr_idx) != 32'd0;
+  assign wr_strb_mask = {{8{wstrb_q[3]}}, {8{wstrb_q[2]}}, {8{wstrb_q[1]}}, {8{wstrb_q[0]}}};
+
+  logic wr_ok;  // the write is accepted (else SLVERR)
+  assign wr_ok = wr_ctrl || ((wr_cfg || wr_lut_data) && !busy_i);
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      aw_hold_q <= 1'b0;
+      w_hold_q  <= 1'b0;
+      bvalid_q  <= 1'b0;
+      bresp_q   <= 2'b00;
+    end else begin
+      if (s_axil_awvalid && s_axil_awready) aw_hold_q <= 1'b1;
+      if (s_axil_wvalid && s_axil_wready) w_hold_q <= 1'b1;
+      if (wr_fire) begin
+        aw_hold_q <= 1'b0;
+        w_hold_q  <= 1'b0;
+        bvalid_q  <= 1'b1;
+        bresp_q   <= wr_ok ? 2'b00 : 2'b10;
+      end else if (bvalid_q && s_axil_bready) begin
+        bvalid_q <= 1'b0;
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (s_axil_awvalid && s_axil_awready) awaddr_q <= s_axil_awaddr;
+    if (s_axil_wvalid && s_axil_wready) begin
+      wdata_q <= s_axil_wdata;
+      wstrb_q <= s_axil_wstrb;
+    end
+  end
+
+  // ---------------------------------------------------------------- configuration registers
+  logic [NumSlots*32-1:0] regs_q;
+  logic [31:0] wr_merged;
+  assign wr_merged = (regs_q[wr_idx*32 +: 32] & ~wr_strb_mask) | (wdata_q & wr_strb_mask);
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      regs_q <= '0;
+    end else if (wr_fire && wr_cfg && !busy_i) begin
+      for (int unsigned i = 0; i < NumSlots; i++) begin
+        if (wr_idx == i[5:0]) regs_q[i*32 +: 32] <= wr_merged & reg_mask(i[5:0]);
+      end
+    end else if (lut_wr_o.we) begin
+      // LUT_DATA: the index advances
+      regs_q[(tvr_pkg::RegLutAddr / 4) * 32 +: 10] <= lut_wr_o.idx + 10'd1;
+    end
+  end
+
+  // One wire per configuration register.
+  logic        r_op;
+  logic [23:0] r_vol_dims;
+  logic [16:0] r_vol_sy;
+  logic [24:0] r_vol_sz;
+  logic [4:0] r_axes;
+  logic [17:0] r_line_a_num;
+  logic [17:0] r_line_a_den;
+  logic [17:0] r_line_a_init;
+  logic [1:0] r_line_flags;
+  logic [17:0] r_line_b_num;
+  logic [17:0] r_line_b_den;
+  logic [17:0] r_line_b_init;
+  logic [15:0] r_bp_i0;
+  logic [15:0] r_bp_j0;
+  logic [31:0] r_bp_size;
+  logic [19:0] r_mode;
+  logic [7:0] r_threshold;
+  logic [16:0] r_opacity;
+  logic [15:0] r_smooth_thr;
+  logic [28:0] r_n_scale;
+  logic [28:0] r_g_scale;
+  logic [15:0] r_light_a;
+  logic [15:0] r_light_b;
+  logic [15:0] r_light_k;
+  logic [15:0] r_view_a;
+  logic [15:0] r_view_b;
+  logic [15:0] r_view_k;
+  logic [28:0] r_ka_kd_ks;
+  logic [31:0] r_warp_m00;
+  logic [31:0] r_warp_m01;
+  logic [31:0] r_warp_m10;
+  logic [31:0] r_warp_m11;
+  logic [31:0] r_warp_t0;
+  logic [31:0] r_warp_t1;
+  logic [31:0] r_out_size;
+  logic [31:0] r_slice_ox;
+  logic [31:0] r_slice_oy;
+  logic [31:0] r_slice_oz;
+  logic [31:0] r_slice_sx;
+  logic [31:0] r_slice_sy;
+  logic [31:0] r_slice_sz;
+  logic [31:0] r_slice_tx;
+  logic [31:0] r_slice_ty;
+  logic [31:0] r_slice_tz;
+  logic [17:0] r_lut_addr;
+  assign r_op = regs_q[(tvr_pkg::RegOp / 4) * 32 +: 1];
+  assign r_vol_dims = regs_q[(tvr_pkg::RegVolDims / 4) * 32 +: 24];
+  assign r_vol_sy = regs_q[(tvr_pkg::RegVolSy / 4) * 32 +: 17];
+  assign r_vol_sz = regs_q[(tvr_pkg::RegVolSz / 4) * 32 +: 25];
+  assign r_axes = regs_q[(tvr_pkg::RegAxes / 4) * 32 +: 5];
+  assign r_line_a_num = regs_q[(tvr_pkg::RegLineANum / 4) * 32 +: 18];
+  assign r_line_a_den = regs_q[(tvr_pkg::RegLineADen / 4) * 32 +: 18];
+  assign r_line_a_init = regs_q[(tvr_pkg::RegLineAInit / 4) * 32 +: 18];
+  assign r_line_flags = regs_q[(tvr_pkg::RegLineFlags / 4) * 32 +: 2];
+  assign r_line_b_num = regs_q[(tvr_pkg::RegLineBNum / 4) * 32 +: 18];
+  assign r_line_b_den = regs_q[(tvr_pkg::RegLineBDen / 4) * 32 +: 18];
+  assign r_line_b_init = regs_q[(tvr_pkg::RegLineBInit / 4) * 32 +: 18];
+  assign r_bp_i0 = regs_q[(tvr_pkg::RegBpI0 / 4) * 32 +: 16];
+  assign r_bp_j0 = regs_q[(tvr_pkg::RegBpJ0 / 4) * 32 +: 16];
+  assign r_bp_size = regs_q[(tvr_pkg::RegBpSize / 4) * 32 +: 32];
+  assign r_mode = regs_q[(tvr_pkg::RegMode / 4) * 32 +: 20];
+  assign r_threshold = regs_q[(tvr_pkg::RegThreshold / 4) * 32 +: 8];
+  assign r_opacity = regs_q[(tvr_pkg::RegOpacity / 4) * 32 +: 17];
+  assign r_smooth_thr = regs_q[(tvr_pkg::RegSmoothThr / 4) * 32 +: 16];
+  assign r_n_scale = regs_q[(tvr_pkg::RegNScale / 4) * 32 +: 29];
+  assign r_g_scale = regs_q[(tvr_pkg::RegGScale / 4) * 32 +: 29];
+  assign r_light_a = regs_q[(tvr_pkg::RegLightA / 4) * 32 +: 16];
+  assign r_light_b = regs_q[(tvr_pkg::RegLightB / 4) * 32 +: 16];
+  assign r_light_k = regs_q[(tvr_pkg::RegLightK / 4) * 32 +: 16];
+  assign r_view_a = regs_q[(tvr_pkg::RegViewA / 4) * 32 +: 16];
+  assign r_view_b = regs_q[(tvr_pkg::RegViewB / 4) * 32 +: 16];
+  assign r_view_k = regs_q[(tvr_pkg::RegViewK / 4) * 32 +: 16];
+  assign r_ka_kd_ks = regs_q[(tvr_pkg::RegKaKdKs / 4) * 32 +: 29];
+  assign r_warp_m00 = regs_q[(tvr_pkg::RegWarpM00 / 4) * 32 +: 32];
+  assign r_warp_m01 = regs_q[(tvr_pkg::RegWarpM01 / 4) * 32 +: 32];
+  assign r_warp_m10 = regs_q[(tvr_pkg::RegWarpM10 / 4) * 32 +: 32];
+  assign r_warp_m11 = regs_q[(tvr_pkg::RegWarpM11 / 4) * 32 +: 32];
+  assign r_warp_t0 = regs_q[(tvr_pkg::RegWarpT0 / 4) * 32 +: 32];
+  assign r_warp_t1 = regs_q[(tvr_pkg::RegWarpT1 / 4) * 32 +: 32];
+  assign r_out_size = regs_q[(tvr_pkg::RegOutSize / 4) * 32 +: 32];
+  assign r_slice_ox = regs_q[(tvr_pkg::RegSliceOx / 4) * 32 +: 32];
+  assign r_slice_oy = regs_q[(tvr_pkg::RegSliceOy / 4) * 32 +: 32];
+  assign r_slice_oz = regs_q[(tvr_pkg::RegSliceOz / 4) * 32 +: 32];
+  assign r_slice_sx = regs_q[(tvr_pkg::RegSliceSx / 4) * 32 +: 32];
+  assign r_slice_sy = regs_q[(tvr_pkg::RegSliceSy / 4) * 32 +: 32];
+  assign r_slice_sz = regs_q[(tvr_pkg::RegSliceSz / 4) * 32 +: 32];
+  assign r_slice_tx = regs_q[(tvr_pkg::RegSliceTx / 4) * 32 +: 32];
+  assign r_slice_ty = regs_q[(tvr_pkg::RegSliceTy / 4) * 32 +: 32];
+  assign r_slice_tz = regs_q[(tvr_pkg::RegSliceTz / 4) * 32 +: 32];
+  assign r_lut_addr = regs_q[(tvr_pkg::RegLutAddr / 4) * 32 +: 18];
+
+  // The reserved gaps between fields.
+  logic unused_reserved;
+  assign unused_reserved = ^{r_axes[3:2], r_mode[11:9], r_mode[3], r_n_scale[19], r_n_scale[9],
+                             r_g_scale[19], r_g_scale[9], r_ka_kd_ks[19], r_ka_kd_ks[9],
+                             r_lut_addr[15:10]};
+
+  always_comb begin
+    cfg_o = '0;
+    cfg_o.op_slice      = r_op;
+    cfg_o.nx_m1         = r_vol_dims[7:0];
+    cfg_o.ny_m1         = r_vol_dims[15:8];
+    cfg_o.nz_m1         = r_vol_dims[23:16];
+    cfg_o.stride_y      = r_vol_sy[16:0];
+    cfg_o.stride_z      = r_vol_sz[24:0];
+    cfg_o.k_axis        = r_axes[1:0];
+    cfg_o.k_dir         = r_axes[4];
+    cfg_o.a_num         = r_line_a_num[17:0];
+    cfg_o.a_den         = r_line_a_den[17:0];
+    cfg_o.a_init        = r_line_a_init[17:0];
+    cfg_o.a_neg         = r_line_flags[0];
+    cfg_o.b_num         = r_line_b_num[17:0];
+    cfg_o.b_den         = r_line_b_den[17:0];
+    cfg_o.b_init        = r_line_b_init[17:0];
+    cfg_o.b_neg         = r_line_flags[1];
+    cfg_o.i0            = r_bp_i0[15:0];
+    cfg_o.j0            = r_bp_j0[15:0];
+    cfg_o.bp_w          = r_bp_size[15:0];
+    cfg_o.bp_h          = r_bp_size[31:16];
+    cfg_o.mode          = r_mode[2:0];
+    cfg_o.leap          = r_mode[4];
+    cfg_o.shade         = r_mode[5];
+    cfg_o.gradient      = r_mode[6];
+    cfg_o.bilinear      = r_mode[7];
+    cfg_o.trilinear     = r_mode[8];
+    cfg_o.smooth_k      = r_mode[15:12];
+    cfg_o.max_jump      = r_mode[19:16];
+    cfg_o.threshold     = r_threshold[7:0];
+    cfg_o.opacity_limit = r_opacity[16:0];
+    cfg_o.smooth_thr    = r_smooth_thr[15:0];
+    cfg_o.nsc_a         = r_n_scale[8:0];
+    cfg_o.nsc_b         = r_n_scale[18:10];
+    cfg_o.nsc_k         = r_n_scale[28:20];
+    cfg_o.gsc_a         = r_g_scale[8:0];
+    cfg_o.gsc_b         = r_g_scale[18:10];
+    cfg_o.gsc_k         = r_g_scale[28:20];
+    cfg_o.light_a       = r_light_a[15:0];
+    cfg_o.light_b       = r_light_b[15:0];
+    cfg_o.light_k       = r_light_k[15:0];
+    cfg_o.view_a        = r_view_a[15:0];
+    cfg_o.view_b        = r_view_b[15:0];
+    cfg_o.view_k        = r_view_k[15:0];
+    cfg_o.ka            = r_ka_kd_ks[8:0];
+    cfg_o.kd            = r_ka_kd_ks[18:10];
+    cfg_o.ks            = r_ka_kd_ks[28:20];
+    cfg_o.warp_m00      = r_warp_m00;
+    cfg_o.warp_m01      = r_warp_m01;
+    cfg_o.warp_m10      = r_warp_m10;
+    cfg_o.warp_m11      = r_warp_m11;
+    cfg_o.warp_t0       = r_warp_t0;
+    cfg_o.warp_t1       = r_warp_t1;
+    cfg_o.out_w         = r_out_size[15:0];
+    cfg_o.out_h         = r_out_size[31:16];
+    cfg_o.slice_ox      = r_slice_ox;
+    cfg_o.slice_oy      = r_slice_oy;
+    cfg_o.slice_oz      = r_slice_oz;
+    cfg_o.slice_sx      = r_slice_sx;
+    cfg_o.slice_sy      = r_slice_sy;
+    cfg_o.slice_sz      = r_slice_sz;
+    cfg_o.slice_tx      = r_slice_tx;
+    cfg_o.slice_ty      = r_slice_ty;
+    cfg_o.slice_tz      = r_slice_tz;
+  end
+
+  // ---------------------------------------------------------------- LUT write port
+  logic lut_we_q;
+  logic [31:0] lut_data_q;
+  logic [1:0] lut_sel_q;
+  logic [9:0] lut_idx_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) lut_we_q <= 1'b0;
+    else lut_we_q <= wr_fire && wr_lut_data && !busy_i;
+  end
+  always_ff @(posedge clk_i) begin
+    if (wr_fire && wr_lut_data) begin
+      lut_data_q <= wdata_q;
+      lut_sel_q  <= r_lut_addr[17:16];
+      lut_idx_q  <= r_lut_addr[9:0];
+    end
+  end
+  assign lut_wr_o.we   = lut_we_q;
+  assign lut_wr_o.sel  = lut_sel_q;
+  assign lut_wr_o.idx  = lut_idx_q;
+  assign lut_wr_o.data = lut_data_q;
+
+  // ---------------------------------------------------------------- control and status
+  logic ctrl_fire;
+  assign ctrl_fire = wr_fire && wr_ctrl && !busy_i;
+  logic start_q, scan_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      start_q <= 1'b0;
+      scan_q  <= 1'b0;
+    end else begin
+      start_q <= ctrl_fire && wdata_q[0];
+      scan_q  <= ctrl_fire && wdata_q[1] && !wdata_q[0];
+    end
+  end
+  assign start_o = start_q;
+  assign scan_o  = scan_q;
+
+  logic done_q, error_q, bricks_valid_q;
+  logic [7:0] err_code_q;
+  logic vol_change;
+  assign vol_change = wr_fire && wr_cfg && !busy_i &&
+      (awaddr_q == tvr_pkg::RegVolDims || awaddr_q == tvr_pkg::RegVolSy ||
+       awaddr_q == tvr_pkg::RegVolSz) && ((wr_merged & reg_mask(wr_idx)) != regs_q[wr_idx*32 +: 32]);
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      done_q         <= 1'b0;
+      error_q        <= 1'b0;
+      err_code_q     <= 8'd0;
+      bricks_valid_q <= 1'b0;
+    end else begin
+      if (start_q) begin
+        done_q     <= 1'b0;
+        error_q    <= 1'b0;
+        err_code_q <= 8'd0;
+      end else if (frame_end_i) begin
+        done_q     <= 1'b1;
+        error_q    <= frame_err_i != 8'd0;
+        err_code_q <= frame_err_i;
+      end
+      if (vol_change || scan_q) bricks_valid_q <= 1'b0;
+      else if (scan_done_i) bricks_valid_q <= 1'b1;
+    end
+  end
+  assign bricks_valid_o = bricks_valid_q;
+  assign irq_o = done_q;
+
+  // ---------------------------------------------------------------- configuration checks
+  // Same checks and order as tvr::FrameConfig::validate() (error codes in tvr_pkg).
+  logic [8:0]  nx, ny;
+  logic [16:0] sy_expect;
+  logic [25:0] sz_expect;
+  assign nx = {1'b0, cfg_o.nx_m1} + 9'd1;
+  assign ny = {1'b0, cfg_o.ny_m1} + 9'd1;
+  logic [9:0] nx_round;
+  assign nx_round  = 10'(nx) + 10'(Lanes - 1);
+  assign sy_expect = {7'd0, nx_round >> $clog2(Lanes)};
+  assign sz_expect = 26'(sy_expect) * 26'(ny);
+
+  function automatic logic out_q14(input logic signed [15:0] v);  // outside -16384 .. 16384
+    out_q14 = v < -16'sd16384 || v > 16'sd16384;
+  endfunction
+  function automatic logic bad_scale(input logic [8:0] v);          // outside 1 .. 256
+    bad_scale = v == 9'd0 || v > 9'd256;
+  endfunction
+  function automatic logic bad_line(input logic [17:0] num, input logic [17:0] den,
+                                    input logic [17:0] init);
+    bad_line = den == 18'd0 || num > den || init >= den;
+  endfunction
+
+  logic bad_volume, bad_viewport, bad_bp_size, bad_bp_origin, bad_smooth_k, bad_surface;
+  logic bad_vectors, bad_k;
+  assign bad_volume   = cfg_o.stride_y != sy_expect || {1'b0, cfg_o.stride_z} != sz_expect;
+  assign bad_viewport = cfg_o.out_w == 16'd0 || cfg_o.out_h == 16'd0 ||
+                        cfg_o.out_w > 16'd1024 || cfg_o.out_h > 16'd1024;
+  assign bad_bp_size  = cfg_o.bp_w == 16'd0 || cfg_o.bp_h == 16'd0 ||
+                        32'(cfg_o.bp_w) > MaxBpW || 32'(cfg_o.bp_h) > MaxBpH;
+  assign bad_bp_origin = cfg_o.i0 < -16'sd255 || cfg_o.i0 > 16'sd0 ||
+                         cfg_o.j0 < -16'sd255 || cfg_o.j0 > 16'sd0;
+  assign bad_smooth_k = !(cfg_o.smooth_k == 4'd0 || cfg_o.smooth_k == 4'd3 || cfg_o.smooth_k == 4'd5);
+  assign bad_surface  = cfg_o.shade && cfg_o.mode != tvr_pkg::ModeFirstHit &&
+                        cfg_o.mode != tvr_pkg::ModeComposite;
+  assign bad_vectors  = bad_scale(cfg_o.nsc_a) || bad_scale(cfg_o.nsc_b) || bad_scale(cfg_o.nsc_k) ||
+                        bad_scale(cfg_o.gsc_a) || bad_scale(cfg_o.gsc_b) || bad_scale(cfg_o.gsc_k) ||
+                        out_q14(cfg_o.light_a) || out_q14(cfg_o.light_b) || out_q14(cfg_o.light_k) ||
+                        out_q14(cfg_o.view_a) || out_q14(cfg_o.view_b) || out_q14(cfg_o.view_k);
+  assign bad_k        = cfg_o.ka > 9'd256 || cfg_o.kd > 9'd256 || cfg_o.ks > 9'd256;
+
+  // The order of FrameConfig::validate(): the first failing check names the error.
+  always_comb begin
+    if (bad_volume)                                  cfg_err_o = tvr_pkg::ErrVolume;
+    else if (cfg_o.mode > tvr_pkg::ModeComposite)    cfg_err_o = tvr_pkg::ErrMode;
+    else if (bad_viewport)                           cfg_err_o = tvr_pkg::ErrViewport;
+    else if (cfg_o.op_slice)                         cfg_err_o = tvr_pkg::ErrNone;
+    else if (cfg_o.k_axis == 2'd3)                   cfg_err_o = tvr_pkg::ErrAxes;
+    else if (bad_line(cfg_o.a_num, cfg_o.a_den, cfg_o.a_init) ||
+             bad_line(cfg_o.b_num, cfg_o.b_den, cfg_o.b_init)) cfg_err_o = tvr_pkg::ErrLine;
+    else if (bad_bp_size || bad_bp_origin)           cfg_err_o = tvr_pkg::ErrBasePlane;
+    else if (cfg_o.opacity_limit > 17'd65536)        cfg_err_o = tvr_pkg::ErrParam;
+    else if (bad_smooth_k || cfg_o.max_jump == 4'd0 || bad_surface) cfg_err_o = tvr_pkg::ErrMode;
+    else if (out_q14(cfg_o.smooth_thr) || bad_vectors || bad_k) cfg_err_o = tvr_pkg::ErrParam;
+    else                                             cfg_err_o = tvr_pkg::ErrNone;
+  end
+
+  // ---------------------------------------------------------------- counters
+  logic [NumCnt*32-1:0] cnt_q;
+  logic [NumCnt*32-1:0] cnt_inc;
+  always_comb begin
+    cnt_inc = '0;
+    cnt_inc[0*32 +: 32] = 32'd1;
+    cnt_inc[1*32 +: 32] = 32'(evt_samples_i);
+    cnt_inc[2*32 +: 32] = 32'(evt_leap_i);
+    cnt_inc[3*32 +: 32] = evt_leap_i ? 32'(evt_leap_steps_i) : 32'd0;
+    cnt_inc[4*32 +: 32] = 32'(evt_early_term_i);
+    cnt_inc[5*32 +: 32] = 32'(evt_bundle_i);
+    cnt_inc[6*32 +: 32] = 32'(evt_stall_req_i);
+    cnt_inc[7*32 +: 32] = 32'(evt_stall_rsp_i);
+    cnt_inc[8*32 +: 32] = 32'(evt_stall_out_i);
+    cnt_inc[9*32 +: 32] = 32'(evt_pixel_i);
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      cnt_q <= '0;
+    end else if (start_q) begin
+      cnt_q <= '0;
+    end else if (frame_i) begin
+      for (int unsigned i = 0; i < NumCnt; i++) cnt_q[i*32 +: 32] <= cnt_q[i*32 +: 32] + cnt_inc[i*32 +: 32];
+    end
+  end
+
+  // ---------------------------------------------------------------- AXI4-Lite read channel
+  logic        rvalid_q;
+  logic [31:0] rdata_q;
+  logic [1:0]  rresp_q;
+  assign s_axil_arready = !rvalid_q;
+  assign s_axil_rvalid  = rvalid_q;
+  assign s_axil_rdata   = rdata_q;
+  assign s_axil_rresp   = rresp_q;
+
+  logic [31:0] rd_value;
+  logic        rd_ok;
+  always_comb begin
+    rd_value = 32'd0;
+    rd_ok    = 1'b1;
+    if (s_axil_araddr == tvr_pkg::RegStatus) begin
+      rd_value = {16'd0, err_code_q, 4'd0, bricks_valid_q, error_q, done_q, busy_i};
+    end else if (s_axil_araddr == tvr_pkg::RegId) begin
+      rd_value = tvr_pkg::IdValue;
+    end else if (s_axil_araddr == tvr_pkg::RegParams) begin
+      rd_value = {4'd0, 10'(MaxBpH - 1), 10'(MaxBpW - 1), 4'(BrickLog2), 4'(Lanes)};
+    end else if (s_axil_araddr == tvr_pkg::RegCtrl) begin
+      rd_value = 32'd0;
+    end else if (s_axil_araddr[11:8] == 4'd0 && reg_mask(s_axil_araddr[7:2]) != 32'd0) begin
+      rd_value = regs_q[s_axil_araddr[7:2]*32 +: 32];
+    end else if (s_axil_araddr >= tvr_pkg::RegCntCycles && s_axil_araddr <= tvr_pkg::RegCntPixels) begin
+      rd_value = cnt_q[32'(s_axil_araddr[7:2]) * 32 +: 32];
+    end else begin
+      rd_ok = 1'b0;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      rvalid_q <= 1'b0;
+      rresp_q  <= 2'b00;
+    end else if (s_axil_arvalid && s_axil_arready) begin
+      rvalid_q <= 1'b1;
+      rresp_q  <= rd_ok ? 2'b00 : 2'b10;
+    end else if (rvalid_q && s_axil_rready) begin
+      rvalid_q <= 1'b0;
+    end
+  end
+  always_ff @(posedge clk_i) begin
+    if (s_axil_arvalid && s_axil_arready) rdata_q <= rd_value;
+  end
+endmodule

@@ -1,0 +1,380 @@
+// tvr_top: the tvr volume-rendering core. AXI4-Lite registers (tvr_csr), P banked volume
+//   memory ports shared by the stages through tvr_mem_arbiter, and the pixel stream out.
+//   Sequencing of one START:
+//     configuration error      -> DONE + ERROR with the code, at once (no stage runs)
+//     OP = slice               -> tvr_slice -> pixel stream
+//     render, leap, no bricks  -> tvr_raycaster brick scan first, then the render below
+//     render                   -> tvr_raycaster -> tvr_shade -> tvr_warp -> pixel stream
+//   DONE when the last pixel of the frame has been accepted on the stream. CTRL.SCAN alone
+//   rebuilds the brick map (BUSY, no DONE). Memory clients by priority: shade, raycaster, slice.
+//   Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
+module tvr_top #(
+  parameter int unsigned Lanes          = 4,    // P: 1, 2, 4, 8
+  parameter int unsigned BrickLog2      = 3,
+  parameter int unsigned MemAddrW       = 24,   // per-bank word address
+  parameter int unsigned MaxBpW         = 512,
+  parameter int unsigned MaxBpH         = 512,
+  parameter int unsigned MaxOutstanding = 16    // memory requests in flight per bank
+) (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  // AXI4-Lite slave
+  input  logic [11:0] s_axil_awaddr,
+  input  logic        s_axil_awvalid,
+  output logic        s_axil_awready,
+  input  logic [31:0] s_axil_wdata,
+  input  logic [3:0]  s_axil_wstrb,
+  input  logic        s_axil_wvalid,
+  output logic        s_axil_wready,
+  output logic [1:0]  s_axil_bresp,
+  output logic        s_axil_bvalid,
+  input  logic        s_axil_bready,
+  input  logic [11:0] s_axil_araddr,
+  input  logic        s_axil_arvalid,
+  output logic        s_axil_arready,
+  output logic [31:0] s_axil_rdata,
+  output logic [1:0]  s_axil_rresp,
+  output logic        s_axil_rvalid,
+  input  logic        s_axil_rready,
+  // volume memory, P banks
+  output logic [Lanes-1:0]          mem_req_valid_o,
+  input  logic [Lanes-1:0]          mem_req_ready_i,
+  output logic [Lanes*MemAddrW-1:0] mem_req_addr_o,
+  input  logic [Lanes-1:0]          mem_rsp_valid_i,
+  input  logic [Lanes*8-1:0]        mem_rsp_data_i,
+  // pixel stream: tdata = {depth16, a, b, g, r}, tuser = first pixel, tlast = end of line
+  output logic        px_tvalid_o,
+  input  logic        px_tready_i,
+  output logic [47:0] px_tdata_o,
+  output logic        px_tuser_o,
+  output logic        px_tlast_o,
+  output logic        irq_o
+);
+
+  localparam int unsigned Clients  = 3;
+  localparam int unsigned ClShade  = 0;
+  localparam int unsigned ClRay    = 1;
+  localparam int unsigned ClSlice  = 2;
+  localparam int unsigned ArbDepth = 2 * MaxOutstanding;
+
+  // ---------------------------------------------------------------- registers
+  tvr_pkg::cfg_t    cfg;
+  tvr_pkg::lut_wr_t lut_wr;
+  logic       csr_start, csr_scan, bricks_valid;
+  logic [7:0] cfg_err;
+  logic       busy, frame, frame_end, scan_done;
+  logic [7:0] frame_err;
+  logic [3:0] evt_samples;
+  logic       evt_leap, evt_early_term, evt_bundle, evt_stall_req, evt_stall_rsp;
+  logic [8:0] evt_leap_steps;
+
+  tvr_csr #(
+    .Lanes    (Lanes),
+    .BrickLog2(BrickLog2),
+    .MaxBpW   (MaxBpW),
+    .MaxBpH   (MaxBpH)
+  ) u_csr (
+    .clk_i,
+    .rst_ni,
+    .s_axil_awaddr, .s_axil_awvalid, .s_axil_awready,
+    .s_axil_wdata, .s_axil_wstrb, .s_axil_wvalid, .s_axil_wready,
+    .s_axil_bresp, .s_axil_bvalid, .s_axil_bready,
+    .s_axil_araddr, .s_axil_arvalid, .s_axil_arready,
+    .s_axil_rdata, .s_axil_rresp, .s_axil_rvalid, .s_axil_rready,
+    .cfg_o           (cfg),
+    .lut_wr_o        (lut_wr),
+    .start_o         (csr_start),
+    .scan_o          (csr_scan),
+    .cfg_err_o       (cfg_err),
+    .bricks_valid_o  (bricks_valid),
+    .busy_i          (busy),
+    .frame_i         (frame),
+    .frame_end_i     (frame_end),
+    .frame_err_i     (frame_err),
+    .scan_done_i     (scan_done),
+    .evt_samples_i   (evt_samples),
+    .evt_leap_i      (evt_leap),
+    .evt_leap_steps_i(evt_leap_steps),
+    .evt_early_term_i(evt_early_term),
+    .evt_bundle_i    (evt_bundle),
+    .evt_stall_req_i (evt_stall_req),
+    .evt_stall_rsp_i (evt_stall_rsp),
+    .evt_stall_out_i (px_tvalid_o && !px_tready_i),
+    .evt_pixel_i     (px_tvalid_o && px_tready_i),
+    .irq_o
+  );
+
+  // ---------------------------------------------------------------- sequencer
+  typedef enum logic [2:0] {
+    StIdle     = 3'd0,
+    StFail     = 3'd1,  // one cycle: report the configuration error
+    StScanOnly = 3'd2,  // CTRL.SCAN
+    StScan     = 3'd3,  // brick scan before a leaping render
+    StRender   = 3'd4,
+    StSlice    = 3'd5
+  } state_e;
+
+  state_e     state_q, state_d;
+  logic [7:0] err_q, err_d;
+  logic       rc_scan_q, rc_scan_d, render_start_q, render_start_d, slice_start_q, slice_start_d;
+  logic       rc_done_seen_q, out_done_seen_q;
+  logic       rc_done, warp_done, slice_done, out_idle;
+
+  always_comb begin
+    state_d        = state_q;
+    err_d          = err_q;
+    rc_scan_d      = 1'b0;
+    render_start_d = 1'b0;
+    slice_start_d  = 1'b0;
+    frame_end      = 1'b0;
+    unique case (state_q)
+      StIdle: begin
+        if (csr_start) begin
+          err_d = cfg_err;
+          if (cfg_err != tvr_pkg::ErrNone) begin
+            state_d = StFail;
+          end else if (cfg.op_slice) begin
+            slice_start_d = 1'b1;
+            state_d       = StSlice;
+          end else if (cfg.leap && !bricks_valid) begin
+            rc_scan_d = 1'b1;
+            state_d   = StScan;
+          end else begin
+            render_start_d = 1'b1;
+            state_d        = StRender;
+          end
+        end else if (csr_scan) begin
+          if (cfg_err == tvr_pkg::ErrVolume) begin
+            err_d   = tvr_pkg::ErrVolume;
+            state_d = StFail;
+          end else begin
+            rc_scan_d = 1'b1;
+            state_d   = StScanOnly;
+          end
+        end
+      end
+      StFail: begin
+        frame_end = 1'b1;
+        state_d   = StIdle;
+      end
+      StScanOnly: begin
+        if (scan_done) state_d = StIdle;
+      end
+      StScan: begin
+        if (scan_done) begin
+          render_start_d = 1'b1;
+          state_d        = StRender;
+        end
+      end
+      StRender: begin
+        if ((rc_done_seen_q || rc_done) && (out_done_seen_q || warp_done) && out_idle) begin
+          frame_end = 1'b1;
+          state_d   = StIdle;
+        end
+      end
+      StSlice: begin
+        if ((out_done_seen_q || slice_done) && out_idle) begin
+          frame_end = 1'b1;
+          state_d   = StIdle;
+        end
+      end
+      default: state_d = StIdle;
+    endcase
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q         <= StIdle;
+      err_q           <= tvr_pkg::ErrNone;
+      rc_scan_q       <= 1'b0;
+      render_start_q  <= 1'b0;
+      slice_start_q   <= 1'b0;
+      rc_done_seen_q  <= 1'b0;
+      out_done_seen_q <= 1'b0;
+    end else begin
+      state_q        <= state_d;
+      err_q          <= err_d;
+      rc_scan_q      <= rc_scan_d;
+      render_start_q <= render_start_d;
+      slice_start_q  <= slice_start_d;
+      if (render_start_d || slice_start_d) begin
+        rc_done_seen_q  <= 1'b0;
+        out_done_seen_q <= 1'b0;
+      end else begin
+        if (rc_done) rc_done_seen_q <= 1'b1;
+        if (warp_done || slice_done) out_done_seen_q <= 1'b1;
+      end
+    end
+  end
+
+  assign busy      = state_q != StIdle;
+  assign frame     = state_q != StIdle && state_q != StScanOnly;
+  assign frame_err = err_q;
+
+  // ---------------------------------------------------------------- memory clients
+  logic [Clients*Lanes-1:0]          cl_req_valid, cl_req_ready, cl_rsp_valid;
+  logic [Clients*Lanes*MemAddrW-1:0] cl_req_addr;
+  logic [Lanes*8-1:0]                cl_rsp_data;
+
+  tvr_mem_arbiter #(
+    .Clients(Clients),
+    .Banks  (Lanes),
+    .AddrW  (MemAddrW),
+    .Depth  (ArbDepth)
+  ) u_mem_arbiter (
+    .clk_i,
+    .rst_ni,
+    .cl_req_valid_i (cl_req_valid),
+    .cl_req_ready_o (cl_req_ready),
+    .cl_req_addr_i  (cl_req_addr),
+    .cl_rsp_valid_o (cl_rsp_valid),
+    .cl_rsp_data_o  (cl_rsp_data),
+    .mem_req_valid_o,
+    .mem_req_ready_i,
+    .mem_req_addr_o,
+    .mem_rsp_valid_i,
+    .mem_rsp_data_i
+  );
+
+  // ---------------------------------------------------------------- ray caster
+  logic               bp_valid, bp_ready;
+  tvr_pkg::bp_pixel_t bp_pixel;
+
+  tvr_raycaster #(
+    .Lanes         (Lanes),
+    .BrickLog2     (BrickLog2),
+    .MemAddrW      (MemAddrW),
+    .MaxOutstanding(MaxOutstanding)
+  ) u_raycaster (
+    .clk_i,
+    .rst_ni,
+    .cfg_i           (cfg),
+    .lut_wr_i        (lut_wr),
+    .scan_i          (rc_scan_q),
+    .scan_done_o     (scan_done),
+    .start_i         (render_start_q),
+    .done_o          (rc_done),
+    .mc_req_valid_o  (cl_req_valid[ClRay*Lanes +: Lanes]),
+    .mc_req_ready_i  (cl_req_ready[ClRay*Lanes +: Lanes]),
+    .mc_req_addr_o   (cl_req_addr[ClRay*Lanes*MemAddrW +: Lanes*MemAddrW]),
+    .mc_rsp_valid_i  (cl_rsp_valid[ClRay*Lanes +: Lanes]),
+    .mc_rsp_data_i   (cl_rsp_data),
+    .bp_valid_o      (bp_valid),
+    .bp_ready_i      (bp_ready),
+    .bp_pixel_o      (bp_pixel),
+    .evt_samples_o   (evt_samples),
+    .evt_leap_o      (evt_leap),
+    .evt_leap_steps_o(evt_leap_steps),
+    .evt_early_term_o(evt_early_term),
+    .evt_bundle_o    (evt_bundle),
+    .evt_stall_req_o (evt_stall_req),
+    .evt_stall_rsp_o (evt_stall_rsp)
+  );
+
+  // ---------------------------------------------------------------- shading
+  logic               sh_valid, sh_ready;
+  tvr_pkg::bp_pixel_t sh_pixel;
+
+  tvr_shade #(
+    .Lanes         (Lanes),
+    .MemAddrW      (MemAddrW),
+    .MaxBpW        (MaxBpW),
+    .MaxOutstanding(MaxOutstanding)
+  ) u_shade (
+    .clk_i,
+    .rst_ni,
+    .cfg_i         (cfg),
+    .lut_wr_i      (lut_wr),
+    .start_i       (render_start_q),
+    .in_valid_i    (bp_valid),
+    .in_ready_o    (bp_ready),
+    .in_pixel_i    (bp_pixel),
+    .out_valid_o   (sh_valid),
+    .out_ready_i   (sh_ready),
+    .out_pixel_o   (sh_pixel),
+    .mc_req_valid_o(cl_req_valid[ClShade*Lanes +: Lanes]),
+    .mc_req_ready_i(cl_req_ready[ClShade*Lanes +: Lanes]),
+    .mc_req_addr_o (cl_req_addr[ClShade*Lanes*MemAddrW +: Lanes*MemAddrW]),
+    .mc_rsp_valid_i(cl_rsp_valid[ClShade*Lanes +: Lanes]),
+    .mc_rsp_data_i (cl_rsp_data)
+  );
+
+  // ---------------------------------------------------------------- warp
+  logic        wp_valid, wp_ready, wp_sof, wp_eol;
+  logic [47:0] wp_data;
+
+  tvr_warp #(
+    .MaxBpW(MaxBpW),
+    .MaxBpH(MaxBpH)
+  ) u_warp (
+    .clk_i,
+    .rst_ni,
+    .cfg_i     (cfg),
+    .start_i   (render_start_q),
+    .in_valid_i(sh_valid),
+    .in_ready_o(sh_ready),
+    .in_pixel_i(sh_pixel),
+    .px_valid_o(wp_valid),
+    .px_ready_i(wp_ready),
+    .px_data_o (wp_data),
+    .px_sof_o  (wp_sof),
+    .px_eol_o  (wp_eol),
+    .done_o    (warp_done)
+  );
+
+  // ---------------------------------------------------------------- slice
+  logic        sl_valid, sl_ready, sl_sof, sl_eol;
+  logic [47:0] sl_data;
+
+  tvr_slice #(
+    .Lanes         (Lanes),
+    .MemAddrW      (MemAddrW),
+    .MaxOutstanding(MaxOutstanding)
+  ) u_slice (
+    .clk_i,
+    .rst_ni,
+    .cfg_i         (cfg),
+    .start_i       (slice_start_q),
+    .mc_req_valid_o(cl_req_valid[ClSlice*Lanes +: Lanes]),
+    .mc_req_ready_i(cl_req_ready[ClSlice*Lanes +: Lanes]),
+    .mc_req_addr_o (cl_req_addr[ClSlice*Lanes*MemAddrW +: Lanes*MemAddrW]),
+    .mc_rsp_valid_i(cl_rsp_valid[ClSlice*Lanes +: Lanes]),
+    .mc_rsp_data_i (cl_rsp_data),
+    .px_valid_o    (sl_valid),
+    .px_ready_i    (sl_ready),
+    .px_data_o     (sl_data),
+    .px_sof_o      (sl_sof),
+    .px_eol_o      (sl_eol),
+    .done_o        (slice_done)
+  );
+
+  // ---------------------------------------------------------------- pixel stream out
+  // The stage of the current OP feeds a skid register in front of the port.
+  logic        out_in_valid, out_in_ready;
+  logic [49:0] out_in_data, out_data;
+
+  assign out_in_valid = cfg.op_slice ? sl_valid : wp_valid;
+  assign out_in_data  = cfg.op_slice ? {sl_eol, sl_sof, sl_data} : {wp_eol, wp_sof, wp_data};
+  assign wp_ready     = out_in_ready && !cfg.op_slice;
+  assign sl_ready     = out_in_ready && cfg.op_slice;
+
+  tvr_skid #(
+    .Width(50)
+  ) u_out_skid (
+    .clk_i,
+    .rst_ni,
+    .in_valid_i (out_in_valid),
+    .in_ready_o (out_in_ready),
+    .in_data_i  (out_in_data),
+    .out_valid_o(px_tvalid_o),
+    .out_ready_i(px_tready_i),
+    .out_data_o (out_data)
+  );
+
+  assign px_tdata_o = out_data[47:0];
+  assign px_tuser_o = out_data[48];
+  assign px_tlast_o = out_data[49];
+  // The skid register is empty and the stage has nothing more: the last pixel was accepted.
+  assign out_idle   = !px_tvalid_o && !out_in_valid;
+
+endmodule

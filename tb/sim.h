@@ -1,0 +1,55 @@
+// The frame run through the RTL: programs tvr_top over AXI4-Lite from a FrameConfig, serves
+// its memory from the AddrUnit memory image, captures the pixel stream, reads the counters.
+// One function per build of tvr_top (P = 4: sim_frame_p4, P = 1: sim_frame_p1); sim_frame()
+// picks the one for cfg.lanes. Used by tvr-sim and by the image tests.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mem_model.h"
+#include "tvr/base_plane.h"
+#include "tvr/frame_config.h"
+#include "tvr/regmap.h"
+#include "tvr/volume.h"
+
+namespace tvr_tb {
+
+struct SimOptions {
+  MemOptions mem;
+  double out_stall = 0.0;       // px_tready low with this probability per cycle
+  uint64_t seed = 1;            // for the stream back-pressure (the memory has its own)
+  uint64_t cycle_limit = 0;     // 0: derived from the frame size and the memory options
+  std::string trace_path;       // FST trace when not empty
+  uint64_t trace_start = 0, trace_cycles = 0;
+  bool scan_first = true;       // leaping render: CTRL.SCAN before START (else the core scans)
+  std::vector<tvr::RegWrite> extra_writes;  // after the configuration, before START
+};
+
+// Counter registers in the order of the map (CNT_CYCLES .. CNT_PIXELS).
+struct SimCounters {
+  uint64_t cycles = 0, samples = 0, leaps = 0, leap_steps = 0, early_term = 0, bundles = 0;
+  uint64_t stall_req = 0, stall_rsp = 0, stall_out = 0, pixels = 0;
+};
+
+struct SimResult {
+  tvr::Image image;
+  uint32_t status = 0;
+  uint32_t error_code = 0;      // STATUS[15:8]
+  SimCounters counters;
+  uint64_t scan_cycles = 0;     // CTRL.SCAN to BRICKS_VALID (scan_first)
+  uint64_t total_cycles = 0;    // since reset, with the register writes
+  uint64_t cycle_limit = 0;
+  uint64_t mem_requests = 0;
+  size_t mem_max_in_flight = 0;
+  std::string failure;          // hang, protocol or memory error; empty when the run was clean
+};
+
+// Default cycle limit for a frame (rtl/README.md: a hang becomes an error).
+uint64_t default_cycle_limit(const tvr::FrameConfig& cfg, const SimOptions& opt);
+
+SimResult sim_frame(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
+SimResult sim_frame_p4(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
+SimResult sim_frame_p1(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
+
+}  // namespace tvr_tb

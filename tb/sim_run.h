@@ -1,0 +1,235 @@
+// SimRun<Model>: one frame through a Verilated tvr_top (sim.h). The testbench pieces:
+// memory model (mem_model.h), AXI4-Lite driver (axil_write/axil_read), stream capture with
+// back-pressure and protocol checks, trace window (harness.h). Included once per build.
+#pragma once
+#include <random>
+#include <sstream>
+
+#include "bits.h"
+#include "harness.h"
+#include "sim.h"
+#include "tvr/addr_unit.h"
+#include "tvr/error.h"
+
+namespace tvr_tb {
+
+template <class Model, int Lanes, int MemAddrW>
+class SimRun {
+ public:
+  SimRun(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt)
+      : cfg_(cfg), opt_(opt), mem_(tvr::AddrUnit(cfg).memory_image(vol), opt.mem), rng_(opt.seed ^ 0x5bd1e995) {
+    if (!opt.trace_path.empty()) h_.open_trace(opt.trace_path, opt.trace_start, opt.trace_cycles);
+    limit_ = opt.cycle_limit ? opt.cycle_limit : default_cycle_limit(cfg, opt);
+  }
+
+  SimResult run() {
+    SimResult r;
+    r.cycle_limit = limit_;
+    auto& t = h_.top();
+    t.s_axil_awvalid = t.s_axil_wvalid = t.s_axil_arvalid = 0;
+    t.s_axil_bready = t.s_axil_rready = 0;
+    t.s_axil_wstrb = 0xF;
+    t.mem_req_ready_i = 0;
+    t.mem_rsp_valid_i = 0;
+    t.px_tready_i = 0;
+    h_.reset();
+    try {
+      check_id();
+      for (const auto& w : tvr::register_writes(cfg_)) axil_write(w.addr, w.data);
+      for (const auto& w : opt_.extra_writes) axil_write(w.addr, w.data, /*allow_error=*/true);
+      if (cfg_.op == tvr::Op::Render && cfg_.leap && opt_.scan_first) scan();
+      const uint64_t start = h_.cycle();
+      axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+      while (!t.irq_o) {
+        if (h_.cycle() - start > limit_) {
+          fail("hang: no DONE within the cycle limit of " + std::to_string(limit_) + " cycles (override with --cycle-limit)");
+          break;
+        }
+        cycle();
+      }
+      for (int i = 0; i < 4; ++i) cycle();  // a pixel after DONE would be an error
+      r.status = axil_read(tvr::reg::kStatus);
+      r.error_code = tvr::reg::status_error_code(r.status);
+      uint64_t* c = &r.counters.cycles;
+      for (uint32_t a = tvr::reg::kCntCycles, i = 0; a <= tvr::reg::kCntPixels; a += 4, ++i) c[i] = axil_read(a);
+    } catch (const tvr::Error& e) {
+      fail(e.what());
+    }
+    r.scan_cycles = scan_cycles_;
+    r.total_cycles = h_.cycle();
+    r.mem_requests = mem_.requests();
+    r.mem_max_in_flight = mem_.max_in_flight();
+    if (!mem_.error().empty()) fail(mem_.error());
+    r.image.w = int(cfg_.out_w);
+    r.image.h = int(cfg_.out_h);
+    const size_t n = size_t(cfg_.out_w) * cfg_.out_h;
+    if (r.error_code == 0 && failure_.empty() && pixels_.size() != n)
+      fail("stream: " + std::to_string(pixels_.size()) + " pixels, expected " + std::to_string(n));
+    r.image.rgba.assign(n, 0);
+    r.image.depth.assign(n, tvr::kNoDepth);
+    for (size_t i = 0; i < std::min(n, pixels_.size()); ++i) {
+      r.image.rgba[i] = uint32_t(pixels_[i]);
+      r.image.depth[i] = uint16_t(pixels_[i] >> 32);
+    }
+    r.failure = failure_;
+    return r;
+  }
+
+ private:
+  void fail(const std::string& what) {
+    if (failure_.empty()) failure_ = what + " (cycle " + std::to_string(h_.cycle()) + ")";
+  }
+
+  // One clock cycle: memory, stream, AXI handshakes sampled before the edge.
+  void cycle() {
+    auto& t = h_.top();
+    const uint64_t cyc = h_.cycle();
+    mem_.begin_cycle(cyc);
+    const uint32_t rsp = mem_.rsp_valid();
+    t.mem_rsp_valid_i = rsp;
+    for (int p = 0; p < Lanes; ++p) set_bits(t.mem_rsp_data_i, p * 8, 8, mem_.rsp_data(p));
+    t.px_tready_i = opt_.out_stall > 0 ? !std::bernoulli_distribution(opt_.out_stall)(rng_) : 1;
+    h_.eval_low();
+    const uint32_t valid = uint32_t(t.mem_req_valid_o);
+    t.mem_req_ready_i = mem_.ready(valid);
+    h_.eval_low();
+
+    // memory requests
+    const uint32_t fire = valid & uint32_t(t.mem_req_ready_i);
+    for (int p = 0; p < Lanes; ++p) addr_[p] = uint32_t(get_bits(t.mem_req_addr_o, p * MemAddrW, MemAddrW));
+    for (int p = 0; p < Lanes; ++p) {
+      if ((mem_wait_ >> p & 1u) && (!(valid >> p & 1u) || addr_[p] != wait_addr_[p]))
+        fail("memory port: bank " + std::to_string(p) + " request changed before it was accepted");
+      wait_addr_[p] = addr_[p];
+    }
+    mem_wait_ = valid & ~fire;
+
+    // pixel stream
+    const uint64_t px = uint64_t(t.px_tdata_o) | (uint64_t(t.px_tuser_o) << 48) | (uint64_t(t.px_tlast_o) << 49);
+    if (px_wait_ && (!t.px_tvalid_o || px != px_wait_data_)) fail("pixel stream: beat changed before it was accepted");
+    px_wait_ = t.px_tvalid_o && !t.px_tready_i;
+    px_wait_data_ = px;
+    if (t.px_tvalid_o && t.px_tready_i) take_pixel(t.px_tdata_o, t.px_tuser_o, t.px_tlast_o);
+
+    // AXI4-Lite
+    aw_fire_ = t.s_axil_awvalid && t.s_axil_awready;
+    w_fire_ = t.s_axil_wvalid && t.s_axil_wready;
+    b_fire_ = t.s_axil_bvalid && t.s_axil_bready;
+    bresp_ = t.s_axil_bresp;
+    ar_fire_ = t.s_axil_arvalid && t.s_axil_arready;
+    r_fire_ = t.s_axil_rvalid && t.s_axil_rready;
+    rdata_ = t.s_axil_rdata;
+    rresp_ = t.s_axil_rresp;
+
+    h_.edge();
+    mem_.edge(fire, addr_, rsp);
+  }
+
+  void take_pixel(uint64_t data, bool sof, bool eol) {
+    const size_t i = pixels_.size();
+    const uint32_t w = cfg_.out_w;
+    if (i >= size_t(w) * cfg_.out_h) {
+      fail("pixel stream: more than the " + std::to_string(size_t(w) * cfg_.out_h) + " pixels of the frame");
+      return;
+    }
+    if (sof != (i == 0)) fail("pixel stream: tuser " + std::to_string(sof) + " on pixel " + std::to_string(i));
+    if (eol != (i % w == w - 1)) fail("pixel stream: tlast " + std::to_string(eol) + " on pixel " + std::to_string(i));
+    pixels_.push_back(data);
+  }
+
+  void axil_write(uint32_t addr, uint32_t data, bool allow_error = false) {
+    auto& t = h_.top();
+    t.s_axil_awaddr = addr;
+    t.s_axil_wdata = data;
+    t.s_axil_awvalid = t.s_axil_wvalid = 1;
+    bool aw = true, w = true;
+    const uint64_t t0 = h_.cycle();
+    while (aw || w) {
+      cycle();
+      if (aw_fire_) aw = false, t.s_axil_awvalid = 0;
+      if (w_fire_) w = false, t.s_axil_wvalid = 0;
+      timeout(t0, addr, "write");
+    }
+    t.s_axil_bready = 1;
+    do {
+      cycle();
+      timeout(t0, addr, "write response");
+    } while (!b_fire_);
+    t.s_axil_bready = 0;
+    if (bresp_ != 0 && !allow_error)
+      throw tvr::Error("AXI4-Lite: write of " + hex(data) + " to " + name(addr) + " answered SLVERR");
+  }
+
+  uint32_t axil_read(uint32_t addr) {
+    auto& t = h_.top();
+    t.s_axil_araddr = addr;
+    t.s_axil_arvalid = 1;
+    const uint64_t t0 = h_.cycle();
+    do {
+      cycle();
+      timeout(t0, addr, "read");
+    } while (!ar_fire_);
+    t.s_axil_arvalid = 0;
+    t.s_axil_rready = 1;
+    do {
+      cycle();
+      timeout(t0, addr, "read data");
+    } while (!r_fire_);
+    t.s_axil_rready = 0;
+    if (rresp_ != 0) throw tvr::Error("AXI4-Lite: read of " + name(addr) + " answered SLVERR");
+    return rdata_;
+  }
+
+  void timeout(uint64_t t0, uint32_t addr, const char* what) {
+    if (h_.cycle() - t0 > 1000) throw tvr::Error(std::string("AXI4-Lite: ") + what + " of " + name(addr) + " not answered in 1000 cycles");
+  }
+
+  void check_id() {
+    const uint32_t id = axil_read(tvr::reg::kId);
+    if (id != tvr::reg::kIdValue) throw tvr::Error("ID register reads " + hex(id) + ", expected " + hex(tvr::reg::kIdValue));
+    const uint32_t params = axil_read(tvr::reg::kParams);
+    if ((params & 0xF) != uint32_t(Lanes))
+      throw tvr::Error("PARAMS says P = " + std::to_string(params & 0xF) + ", the testbench was built for " + std::to_string(Lanes));
+  }
+
+  void scan() {
+    const uint64_t t0 = h_.cycle();
+    axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlScan);
+    for (;;) {
+      for (int i = 0; i < 16; ++i) cycle();
+      const uint32_t s = axil_read(tvr::reg::kStatus);
+      if (s & tvr::reg::kStatusBricksValid) break;
+      if (s & tvr::reg::kStatusError) throw tvr::Error("brick scan ended with error code " + std::to_string(tvr::reg::status_error_code(s)));
+      if (h_.cycle() - t0 > limit_) throw tvr::Error("hang: the brick scan did not end within " + std::to_string(limit_) + " cycles");
+    }
+    scan_cycles_ = h_.cycle() - t0;
+  }
+
+  static std::string hex(uint32_t v) {
+    std::ostringstream s;
+    s << "0x" << std::hex << v;
+    return s.str();
+  }
+  static std::string name(uint32_t addr) {
+    const std::string n = tvr::register_name(addr);
+    return n.empty() ? hex(addr) : n + " (" + hex(addr) + ")";
+  }
+
+  const tvr::FrameConfig& cfg_;
+  SimOptions opt_;
+  Harness<Model> h_;
+  MemModel mem_;
+  std::mt19937_64 rng_;
+  uint64_t limit_ = 0;
+  std::vector<uint32_t> addr_ = std::vector<uint32_t>(Lanes, 0), wait_addr_ = std::vector<uint32_t>(Lanes, 0);
+  uint32_t mem_wait_ = 0;
+  bool px_wait_ = false;
+  uint64_t px_wait_data_ = 0;
+  std::vector<uint64_t> pixels_;
+  bool aw_fire_ = false, w_fire_ = false, b_fire_ = false, ar_fire_ = false, r_fire_ = false;
+  uint32_t bresp_ = 0, rresp_ = 0, rdata_ = 0;
+  uint64_t scan_cycles_ = 0;
+  std::string failure_;
+};
+
+}  // namespace tvr_tb

@@ -1,0 +1,122 @@
+// Bench of tvr_raycaster (rtl/tvr_raycaster.sv): whole base-plane images against the
+// reference's render_base_plane(), every mode, leaping on and off, P = 1 and 4, under zero and
+// long random memory latency with random back-pressure. Twin: tvr::render_frame (ref/).
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "Vtvr_raycaster_p1.h"
+#include "Vtvr_raycaster_p4.h"
+#include "raycast_bench.h"
+#include "tvr/renderer.h"
+#include "tvr/tf.h"
+#include "tvr/view.h"
+
+namespace {
+
+struct Case {
+  const char* phantom;
+  double azimuth, elevation;
+  tvr::Mode mode;
+  bool leap;
+};
+
+const char* mode_name(tvr::Mode m) {
+  switch (m) {
+    case tvr::Mode::FirstHit: return "firsthit";
+    case tvr::Mode::Average: return "average";
+    case tvr::Mode::Mip: return "mip";
+    case tvr::Mode::MinIp: return "minip";
+    case tvr::Mode::Composite: return "composite";
+  }
+  return "?";
+}
+
+tvr::FrameConfig make_config(const tvr::Volume& vol, const Case& c, uint32_t lanes) {
+  tvr::View view;
+  tvr::view_from_angles(c.azimuth, c.elevation, view);
+  view.viewport_w = view.viewport_h = 32;
+  tvr::RenderOptions opt;
+  opt.mode = c.mode;
+  opt.lanes = lanes;
+  opt.leap = c.leap;
+  opt.threshold = 60;
+  if (c.mode == tvr::Mode::Composite) {
+    opt.tf = tvr::tf_preset("ct-bone");
+    opt.tf_set = true;
+  }
+  return tvr::make_frame_config(vol, view, opt);
+}
+
+// First differing pixel, or "" when the images are equal.
+std::string compare(const tvr::BasePlaneImage& rtl, const tvr::BasePlaneImage& ref) {
+  if (rtl.px.size() != ref.px.size())
+    return "pixel count " + std::to_string(rtl.px.size()) + " != " + std::to_string(ref.px.size());
+  for (size_t i = 0; i < ref.px.size(); ++i) {
+    const auto &a = rtl.px[i], &b = ref.px[i];
+    if (a.rgba != b.rgba || a.depth != b.depth || a.hit_a != b.hit_a || a.hit_b != b.hit_b || a.hit_k != b.hit_k) {
+      std::ostringstream s;
+      s << "pixel (" << i % ref.w << "," << i / ref.w << ") rtl rgba " << std::hex << a.rgba << " depth "
+        << a.depth << " hit " << std::dec << a.hit_a << "," << a.hit_b << "," << a.hit_k << " ref rgba "
+        << std::hex << b.rgba << " depth " << b.depth << " hit " << std::dec << b.hit_a << "," << b.hit_b
+        << "," << b.hit_k;
+      return s.str();
+    }
+  }
+  return "";
+}
+
+template <typename Dut>
+void check(const Case& c, int lanes, int max_latency, double stall, uint32_t seed) {
+  const tvr::Volume vol = tvr::make_phantom(c.phantom);
+  const tvr::FrameConfig cfg = make_config(vol, c, uint32_t(lanes));
+  tvr::FrameStats stats;
+  const tvr::BasePlaneImage ref = tvr::render_base_plane(cfg, vol, 1, stats);
+  auto dut = std::make_unique<Dut>();
+  const auto run = tvr_bench::run_raycaster(*dut, cfg, vol, lanes, max_latency, stall, seed);
+  INFO(c.phantom << " az " << c.azimuth << " el " << c.elevation << " " << mode_name(c.mode) << " leap "
+                 << c.leap << " P " << lanes << " latency " << max_latency << " stall " << stall << " k_axis "
+                 << cfg.k_axis << " k_dir " << cfg.k_dir << " bp " << cfg.bp_w << "x" << cfg.bp_h);
+  REQUIRE_FALSE(run.timed_out);
+  CHECK(compare(run.bp, ref) == "");
+  CHECK(run.bundles == stats.bundles);
+  if (!c.leap) CHECK(run.samples == stats.samples);
+  dut->final();
+}
+
+const tvr::Mode kModes[] = {tvr::Mode::FirstHit, tvr::Mode::Average, tvr::Mode::Mip, tvr::Mode::MinIp,
+                            tvr::Mode::Composite};
+// Views that make each axis principal, in both directions, with slopes of both signs.
+const double kViews[][2] = {{0, 0}, {35, 20}, {-120, -30}, {80, 10}, {10, 75}, {200, -60}};
+
+}  // namespace
+
+TEST_CASE("raycaster: every mode and view matches the reference, P = 4", "[rtl][image]") {
+  for (auto m : kModes)
+    for (bool leap : {true, false})
+      for (auto& v : kViews) check<Vtvr_raycaster_p4>({"sphere:24", v[0], v[1], m, leap}, 4, 0, 0.0, 1);
+}
+
+TEST_CASE("raycaster: every mode matches the reference, P = 1", "[rtl][image]") {
+  for (auto m : kModes)
+    for (bool leap : {true, false})
+      for (auto& v : {kViews[1], kViews[2], kViews[4]})
+        check<Vtvr_raycaster_p1>({"sphere:20", v[0], v[1], m, leap}, 1, 0, 0.0, 2);
+}
+
+TEST_CASE("raycaster: long random latency and back-pressure change no pixel", "[rtl][image]") {
+  uint32_t seed = 10;
+  for (auto m : kModes) {
+    check<Vtvr_raycaster_p4>({"shepp-logan:24", 35, 20, m, true}, 4, 30, 0.3, seed++);
+    check<Vtvr_raycaster_p1>({"torus:20", -120, -30, m, true}, 1, 30, 0.3, seed++);
+  }
+}
+
+TEST_CASE("raycaster: larger phantoms, many views", "[rtl][image][slow]") {
+  uint32_t seed = 100;
+  for (const char* ph : {"shepp-logan:48", "box:40", "torus:40"})
+    for (auto m : kModes)
+      for (auto& v : kViews) check<Vtvr_raycaster_p4>({ph, v[0], v[1], m, true}, 4, 12, 0.2, seed++);
+}
