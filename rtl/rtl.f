@@ -14,6 +14,9 @@ tvr_compositor.sv
 tvr_raycaster.sv
 // shading, warp, slice
 tvr_normalize.sv
+tvr_shade_normal.sv
+tvr_shade_smooth.sv
+tvr_shade_phong.sv
 tvr_shade.sv
 tvr_warp.sv
 tvr_slice.sv

@@ -58,14 +58,14 @@ module tvr_addr_unit #(
 
   // ---------------------------------------------------------------- addresses
   logic [8:0]          x_l [Lanes];
-  logic [8:0]          y_c, z_c;
+  logic [MemAddrW-1:0] y_c, z_c;     // lane 0's y, z (may be negative: modulo 2^MemAddrW)
   logic [MemAddrW-1:0] word_l [Lanes];
   logic [BankW-1:0]    bank0;
   logic                is_sample;
   assign is_sample = (in_beat_i.kind == tvr_pkg::BeatSample);
 
   always_comb begin
-    logic [8:0] a_l, b_c, k_c, x0, x_word;
+    logic [8:0] a_l, b_c, k_c, x_word;
     logic [MemAddrW-1:0] yz_word, lane_stride;
     b_c = in_beat_i.b;
     k_c = in_beat_i.k;
@@ -82,19 +82,17 @@ module tvr_addr_unit #(
       end
     end
     if (xyz_i) begin
-      y_c = b_c; z_c = k_c;
+      y_c = MemAddrW'(b_c); z_c = MemAddrW'(k_c);
     end else begin
       unique case (cfg_i.k_axis)
-        2'd0:    begin y_c = 9'(in_beat_i.a); z_c = b_c; end
-        2'd1:    begin y_c = k_c;             z_c = 9'(in_beat_i.a); end
-        default: begin y_c = b_c;             z_c = k_c; end
+        2'd0:    begin y_c = MemAddrW'(in_beat_i.a); z_c = MemAddrW'(b_c); end
+        2'd1:    begin y_c = MemAddrW'(k_c);         z_c = MemAddrW'(in_beat_i.a); end
+        default: begin y_c = MemAddrW'(b_c);         z_c = MemAddrW'(k_c); end
       endcase
     end
     // the coordinate that carries a moves with the lane: y (k_axis 0) or z (k_axis 1)
-    x0 = x_l[0];
-    bank0 = mod_lanes(BankW'(x0 + y_c + z_c));
-    yz_word = MemAddrW'(cfg_i.stride_y) * MemAddrW'(y_c)
-            + MemAddrW'(cfg_i.stride_z) * MemAddrW'(z_c);
+    bank0 = mod_lanes(BankW'(x_l[0]) + BankW'(y_c) + BankW'(z_c));
+    yz_word = MemAddrW'(cfg_i.stride_y) * y_c + MemAddrW'(cfg_i.stride_z) * z_c;
     // a runs along x (scan, k_axis 2), y (k_axis 0) or z (k_axis 1)
     if (xyz_i || cfg_i.k_axis == 2'd2) lane_stride = '0;
     else if (cfg_i.k_axis == 2'd0)     lane_stride = MemAddrW'(cfg_i.stride_y);

@@ -33,6 +33,8 @@ void write_pixels(const std::string& path, int w, int h, int nch, OIIO::TypeDesc
   if (dir.empty()) dir = ".";
   const fs::path tmp = dir / ("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) + ext);
   OIIO::ImageSpec spec(w, h, nch, type);
+  // The channels are written as they are: no (un)premultiplying by alpha.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!out->open(tmp.string(), spec)) {
     std::string msg = out->geterror();
     std::error_code ec;
@@ -69,7 +71,9 @@ void check_planes(const std::string& path, const Image& img, bool depth) {
 std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": no such file");
-  auto in = OIIO::ImageInput::open(path);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // the stored channels, not premultiplied
+  auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
     std::string msg = OIIO::geterror();
     throw Error(path + ": cannot read as an image (" + (msg.empty() ? "unknown format" : msg) + ")");

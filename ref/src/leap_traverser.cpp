@@ -126,14 +126,13 @@ bool LeapTraverser::brick_empty(uint32_t ba, uint32_t bb, uint32_t bk, uint32_t 
 
 bool LeapTraverser::empty(const Compositor& comp, int32_t a_lo, int32_t b, uint32_t k) const {
   const uint32_t bb = uint32_t(b) >> lb_, bk = k >> lb_;
-  if (cfg_.mode == Mode::Mip || cfg_.mode == Mode::MinIp) {
-    for (uint32_t l = 0; l < lanes_; ++l)
-      if (!brick_empty(uint32_t(a_lo + int32_t(l)) >> lb_, bb, bk, l, comp)) return false;
-    return true;
-  }
   const uint32_t ba_lo = uint32_t(a_lo) >> lb_, ba_hi = uint32_t(a_lo + int32_t(lanes_) - 1) >> lb_;
-  for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
-    if (!brick_empty(ba, bb, bk, 0, comp)) return false;
+  // MIP, MinIP: each lane against its own running max/min, for both bricks, since a lane may
+  // move from its own brick into the other one during the leap.
+  const uint32_t checked_lanes = (cfg_.mode == Mode::Mip || cfg_.mode == Mode::MinIp) ? lanes_ : 1;
+  for (uint32_t l = 0; l < checked_lanes; ++l)
+    for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
+      if (!brick_empty(ba, bb, bk, l, comp)) return false;
   return true;
 }
 

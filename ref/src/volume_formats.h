@@ -37,11 +37,12 @@ std::ifstream open_binary(const std::string& path, const std::string& what);
 uint64_t file_size(const std::string& path, const std::string& what);
 
 // Reads exactly `expected` sample bytes from `in`, whose data part starts at `offset` and ends
-// at `end` (the file size). raw: the remaining size must be exactly `expected`;
-// compressed (zlib or gzip stream): the inflated size must be exactly `expected`.
+// at `end` (the file size), after `skip` bytes. raw: the remaining size must be exactly
+// skip + expected; compressed (zlib or gzip stream): the inflated size must be exactly
+// skip + expected (the skipped bytes are inflated, never stored).
 // Errors name `what` (the file) and say how many bytes were expected and found.
 std::vector<uint8_t> read_payload(std::ifstream& in, uint64_t offset, uint64_t end, uint64_t expected,
-                                  bool compressed, const std::string& what);
+                                  bool compressed, const std::string& what, uint64_t skip = 0);
 
 // Splits on whitespace.
 std::vector<std::string> split_ws(const std::string& s);

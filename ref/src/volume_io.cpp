@@ -76,8 +76,9 @@ std::ifstream open_binary(const std::string& path, const std::string& what) {
 
 static std::string count_bytes(uint64_t n) { return std::to_string(n) + (n == 1 ? " byte" : " bytes"); }
 
-static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, uint64_t end, uint64_t expected,
-                                            const std::string& what) {
+// Inflates the stream at [offset, end); drops the first `skip` output bytes, keeps `expected`.
+static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, uint64_t end, uint64_t skip,
+                                            uint64_t expected, const std::string& what) {
   z_stream zs{};
   // 15 + 32: a zlib or a gzip header, detected automatically.
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw Error(what + ": cannot start zlib");
@@ -101,10 +102,13 @@ static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, 
       zs.next_in = chunk.data();
       zs.avail_in = uInt(n);
     }
-    // Fill `out` first; anything past `expected` goes to scratch, only to be counted.
-    if (total < expected) {
-      zs.next_out = out.data() + total;
-      zs.avail_out = uInt(std::min<uint64_t>(expected - total, 1u << 30));
+    // Skipped bytes and anything past `expected` go to scratch, only to be counted.
+    if (total < skip) {
+      zs.next_out = scratch.data();
+      zs.avail_out = uInt(std::min<uint64_t>(skip - total, scratch.size()));
+    } else if (total < skip + expected) {
+      zs.next_out = out.data() + (total - skip);
+      zs.avail_out = uInt(std::min<uint64_t>(skip + expected - total, 1u << 30));
     } else {
       zs.next_out = scratch.data();
       zs.avail_out = uInt(scratch.size());
@@ -124,21 +128,23 @@ static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, 
     }
   }
   inflateEnd(&zs);
+  const uint64_t want = skip + expected;
   if (!done)
-    throw Error(what + ": truncated gzip/zlib stream: expected " + count_bytes(expected) +
+    throw Error(what + ": truncated gzip/zlib stream: expected " + count_bytes(want) +
                 " after decompression, the stream ends after " + count_bytes(total));
-  if (total < expected)
-    throw Error(what + ": truncated data: expected " + count_bytes(expected) + " after decompression, got " +
+  if (total < want)
+    throw Error(what + ": truncated data: expected " + count_bytes(want) + " after decompression, got " +
                 count_bytes(total));
-  if (total > expected)
-    throw Error(what + ": data larger than dims: expected " + count_bytes(expected) +
+  if (total > want)
+    throw Error(what + ": data larger than dims: expected " + count_bytes(want) +
                 " after decompression, got " + count_bytes(total));
   return out;
 }
 
 std::vector<uint8_t> read_payload(std::ifstream& in, uint64_t offset, uint64_t end, uint64_t expected,
-                                  bool compressed, const std::string& what) {
-  if (compressed) return inflate_payload(in, offset, end, expected, what);
+                                  bool compressed, const std::string& what, uint64_t skip) {
+  if (compressed) return inflate_payload(in, offset, end, skip, expected, what);
+  offset += skip;
   uint64_t have = end > offset ? end - offset : 0;
   if (have < expected)
     throw Error(what + ": truncated data: expected " + count_bytes(expected) + ", got " + count_bytes(have));

@@ -3,6 +3,7 @@
 // Twin: none (host side).
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <regex>
 
 #include "tvr/error.h"
@@ -176,9 +177,9 @@ RawSamples read_nrrd(const std::string& path) {
   // line skip: whole lines before the data.
   if (line_skip > 0) {
     src.seekg(std::streamoff(offset));
-    std::string skipped;
     for (long long i = 0; i < line_skip; ++i) {
-      if (!std::getline(src, skipped)) throw Error(what + ": line skip " + std::to_string(line_skip) + " goes past the end");
+      src.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+      if (!src || uint64_t(src.tellg()) > end) throw Error(what + ": line skip " + std::to_string(line_skip) + " goes past the end");
     }
     offset = uint64_t(src.tellg());
     src.clear();
@@ -189,14 +190,13 @@ RawSamples read_nrrd(const std::string& path) {
         throw Error(what + ": truncated data: expected " + std::to_string(expected) + " bytes, got " +
                     std::to_string(end - offset) + " bytes");
       offset = end - expected;
+      rs.bytes = read_payload(src, offset, end, expected, false, what);
     } else {
-      offset += uint64_t(byte_skip);
+      rs.bytes = read_payload(src, offset, end, expected, false, what, uint64_t(byte_skip));
     }
-    rs.bytes = read_payload(src, offset, end, expected, false, what);
   } else {
     // gzip: byte skip counts decompressed bytes.
-    rs.bytes = read_payload(src, offset, end, expected + uint64_t(byte_skip), true, what);
-    rs.bytes.erase(rs.bytes.begin(), rs.bytes.begin() + byte_skip);
+    rs.bytes = read_payload(src, offset, end, expected, true, what, uint64_t(byte_skip));
   }
   return rs;
 }

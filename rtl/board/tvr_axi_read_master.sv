@@ -207,7 +207,7 @@ module tvr_axi_read_master #(
   logic [ByteLog-1:0] head_byte;
   logic [SlotW-1:0] use_slot;
   assign {head_new, head_bank, head_beat, head_byte} = q_head;
-  assign pop = !q_empty && (!head_new || complete_q >= CntW'(1));
+  assign pop = !q_empty && (!head_new || complete_q >= (cur_valid_q ? CntW'(2) : CntW'(1)));
   assign free_line = pop && head_new && cur_valid_q;
   assign use_slot  = free_line ? rd_slot_q + 1'b1 : rd_slot_q;
 

@@ -54,8 +54,9 @@ BasePlaneImage surface(int w, int h, F f) {
   return bp;
 }
 
-// Analytic sphere of value 200 (radius rad, centre cen) in an n^3 volume.
-Volume sphere_volume(int n, double rad, double cen) {
+// Analytic sphere of value 200 (radius rad, centre cen) in an n^3 volume; soft: the value
+// falls linearly from 200 to 0 over two voxels around the radius (value 100 at rad).
+Volume sphere_volume(int n, double rad, double cen, bool soft) {
   Volume vol;
   vol.dims = {n, n, n};
   vol.name = "test sphere";
@@ -64,7 +65,9 @@ Volume sphere_volume(int n, double rad, double cen) {
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const double dx = x - cen, dy = y - cen, dz = z - cen;
-        vol.data[size_t(x) + size_t(n) * (y + size_t(n) * z)] = dx * dx + dy * dy + dz * dz <= rad * rad ? 200 : 0;
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double v = soft ? std::clamp(100.0 * (rad + 1.0 - d), 0.0, 200.0) : (d <= rad ? 200.0 : 0.0);
+        vol.data[size_t(x) + size_t(n) * (y + size_t(n) * z)] = uint8_t(std::lround(v));
       }
   return vol;
 }
@@ -156,7 +159,7 @@ TEST_CASE("shade: flat surface faces the viewer", "[ref]") {
     for (const Normal& x : n) {
       CHECK(x[0] == 0);
       CHECK(x[1] == 0);
-      CHECK(std::abs(x[2] - vk) <= 20);
+      CHECK(std::abs(x[2] - vk) <= 33);  // the normaliser's 0.2 %
     }
   }
 }
@@ -235,29 +238,32 @@ TEST_CASE("shade: smoothing keeps a crease sharp above the threshold", "[ref]") 
 TEST_CASE("shade: sphere normals, polygon and gradient, smoothing reduces the error", "[ref]") {
   const int size = 48;
   const double cen = 23.5, rad = 18.0;
-  const Volume vol = sphere_volume(size, rad, cen);
-  const BasePlaneImage bp = first_hit_z(vol, 100);
-  FrameConfig cfg = shade_cfg();
-  cfg.view = {0, 0, -16384};  // rays along +z: the viewer is at -z
-  cfg.light = cfg.view;
-  cfg.max_jump = 4;
-  const auto n = Shade(cfg).normals(bp, vol);
-  const double e_poly = mean_sphere_error(bp, n, cen);
-  cfg.smooth_thr = int32_t(std::lround(16384 * std::cos(60 * kPi / 180)));
-  cfg.smooth_k = 3;
-  const double e_k3 = mean_sphere_error(bp, Shade(cfg).smooth(bp, n), cen);
-  cfg.smooth_k = 5;
-  const double e_k5 = mean_sphere_error(bp, Shade(cfg).smooth(bp, n), cen);
-  cfg.smooth_k = 0;
-  cfg.normals = NormalMethod::Gradient;
-  const double e_grad = mean_sphere_error(bp, Shade(cfg).normals(bp, vol), cen);
-  WARN("sphere r=" << rad << " mean normal error (deg): polygon " << e_poly << ", K=3 " << e_k3 << ", K=5 " << e_k5
-                   << ", gradient " << e_grad);
-  CHECK(e_poly < 12.0);
-  CHECK(e_k3 < e_poly);
-  CHECK(e_k5 < e_k3);
-  CHECK(e_k5 < 8.0);
-  CHECK(e_grad < 12.0);
+  for (bool soft : {false, true}) {
+    const Volume vol = sphere_volume(size, rad, cen, soft);
+    const BasePlaneImage bp = first_hit_z(vol, 100);
+    FrameConfig cfg = shade_cfg();
+    cfg.view = {0, 0, -16384};  // rays along +z: the viewer is at -z
+    cfg.light = cfg.view;
+    cfg.max_jump = 4;
+    const auto n = Shade(cfg).normals(bp, vol);
+    const double e_poly = mean_sphere_error(bp, n, cen);
+    cfg.smooth_thr = int32_t(std::lround(16384 * std::cos(60 * kPi / 180)));
+    cfg.smooth_k = 3;
+    const double e_k3 = mean_sphere_error(bp, Shade(cfg).smooth(bp, n), cen);
+    cfg.smooth_k = 5;
+    const double e_k5 = mean_sphere_error(bp, Shade(cfg).smooth(bp, n), cen);
+    cfg.smooth_k = 0;
+    cfg.normals = NormalMethod::Gradient;
+    const double e_grad = mean_sphere_error(bp, Shade(cfg).normals(bp, vol), cen);
+    WARN((soft ? "soft" : "binary") << " sphere r=" << rad << " mean normal error (deg): polygon " << e_poly
+                                    << ", K=3 " << e_k3 << ", K=5 " << e_k5 << ", gradient " << e_grad);
+    CHECK(e_poly < 10.0);
+    CHECK(e_k3 < e_poly);
+    CHECK(e_k5 < e_k3);
+    CHECK(e_k5 < 4.0);
+    // Central differences of a binary volume take 26 directions only; of a smooth one, any.
+    CHECK(e_grad < (soft ? 5.0 : 25.0));
+  }
 }
 
 TEST_CASE("shade: run shades only hit pixels, keeps alpha and depth", "[ref]") {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <glm/glm.hpp>
+
 #include "tvr/error.h"
 #include "tvr/slice.h"
 

@@ -252,7 +252,11 @@ TEST_CASE("volume: nrrd attached and detached, raw and gzip, give identical voxe
   write_file(d.file("d_raw.nhdr"), nrrd_header("uint8", "raw", "space directions: (1,0,0) (0,2,0) (0,0,3)\ndata file: d_raw.bin\n"));
   write_file(d.file("d_gz.raw.gz"), deflate_bytes(v, true));
   write_file(d.file("d_gz.nhdr"), nrrd_header("uint8_t", "gz", "spacings: 1 2 3\ndatafile: d_gz.raw.gz\n"));
-  for (const char* name : {"a_raw.nrrd", "a_gz.nrrd", "d_raw.nhdr", "d_gz.nhdr"}) {
+  Bytes skipped = {9, 9, 9, 9};
+  skipped.insert(skipped.end(), v.begin(), v.end());
+  write_file(d.file("d_gzskip.gz"), deflate_bytes(skipped, true));
+  write_file(d.file("d_gzskip.nhdr"), nrrd_header("uchar", "gzip", "spacings: 1 2 3\nbyte skip: 4\ndata file: d_gzskip.gz\n"));
+  for (const char* name : {"a_raw.nrrd", "a_gz.nrrd", "d_raw.nhdr", "d_gz.nhdr", "d_gzskip.nhdr"}) {
     INFO(name);
     tvr::Volume vol = tvr::load_volume(d.file(name), {});
     CHECK(vol.dims == std::array<int, 3>{5, 4, 3});
@@ -272,13 +276,7 @@ TEST_CASE("volume: nrrd attached and detached, raw and gzip, give identical voxe
   write_file(d.file("s16_skip.bin"), std::string("junk line\nmore\n") + "XYZ", to_bytes16(s, false));
   write_file(d.file("s16_skip.nhdr"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 5 4 3\nendian: little\nencoding: raw\n"
                                       "line skip: 2\nbyte skip: 3\ndata file: s16_skip.bin\n");
-  write_file(d.file("s16_end.bin"), Bytes(17, 0xAB));
-  {
-    Bytes tail = to_bytes16(s, false);
-    Bytes all(17, 0xAB);
-    all.insert(all.end(), tail.begin(), tail.end());
-    write_file(d.file("s16_end.bin"), all);
-  }
+  write_file(d.file("s16_end.bin"), std::string(17, '\xAB'), to_bytes16(s, false));  // data at the end
   write_file(d.file("s16_end.nhdr"), "NRRD0004\ntype: signed short\ndimension: 3\nsizes: 5 4 3\nencoding: raw\n"
                                      "byte skip: -1\ndata file: s16_end.bin\n");
   VolumeOptions wl;
@@ -320,12 +318,7 @@ TEST_CASE("volume: metaimage mhd and mha, raw and compressed, give identical vox
   write_file(d.file("s.mha"), "NDims = 3\nDimSize = 5 4 3\nElementType = MET_SHORT\nBinaryDataByteOrderMSB = True\n"
                               "ElementDataFile = LOCAL\n", to_bytes16(s, true));
   const auto u = test_samples16(false);
-  {
-    Bytes b(10, 0);
-    Bytes t = to_bytes16(u, false);
-    b.insert(b.end(), t.begin(), t.end());
-    write_file(d.file("u.raw"), b);
-  }
+  write_file(d.file("u.raw"), std::string(10, '\0'), to_bytes16(u, false));
   write_file(d.file("u.mhd"), "NDims = 3\nDimSize = 5 4 3\nElementType = MET_USHORT\nHeaderSize = 10\nElementDataFile = u.raw\n");
   VolumeOptions wl;
   wl.window_level = std::array<double, 2>{5000, 4000};
@@ -513,6 +506,6 @@ TEST_CASE("volume: the real engine CT, MRI head and brainsmall.den", "[ref][slow
           sx += p; sy += q; sxx += p * p; syy += q * q; sxy += p * q;
         }
     const double corr = (n * sxy - sx * sy) / std::sqrt((n * sxx - sx * sx) * (n * syy - sy * sy));
-    CHECK(corr > 0.8);
+    CHECK(corr > 0.9);  // measured: 0.977
   }
 }

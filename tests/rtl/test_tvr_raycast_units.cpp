@@ -30,8 +30,8 @@ auto ticker(Dut& dut) {
 }
 
 // Random traffic through a valid/ready cell; checks order, no loss, no duplicate.
-template <typename Dut>
-void queue_traffic(Dut& dut, unsigned capacity_hint, bool check_count) {
+template <bool kFifo, typename Dut>
+void queue_traffic(Dut& dut, unsigned capacity_hint) {
   std::mt19937 rng(7);
   auto tick = ticker(dut);
   dut.in_valid_i = 0;
@@ -45,7 +45,7 @@ void queue_traffic(Dut& dut, unsigned capacity_hint, bool check_count) {
     dut.in_data_i = next & 0xFFFF;
     dut.out_ready_i = pop;
     dut.eval();
-    if (check_count) {
+    if constexpr (kFifo) {
       REQUIRE(dut.count_o == model.size());
       REQUIRE(bool(dut.full_o) == (model.size() == capacity_hint));
       REQUIRE(bool(dut.empty_o) == model.empty());
@@ -128,13 +128,13 @@ tvr::FrameConfig view_config(const tvr::Volume& vol, double az, double el, uint3
 
 TEST_CASE("fifo: order, count, full and empty under random traffic", "[rtl]") {
   auto dut = std::make_unique<Vtvr_fifo>();
-  queue_traffic(*dut, 5, true);
+  queue_traffic<true>(*dut, 5);
   dut->final();
 }
 
 TEST_CASE("skid: order and no loss under random traffic", "[rtl]") {
   auto dut = std::make_unique<Vtvr_skid>();
-  queue_traffic(*dut, 2, false);
+  queue_traffic<false>(*dut, 2);
   dut->final();
 }
 

@@ -82,7 +82,11 @@ void check(const Case& c, int lanes, int max_latency, double stall, uint32_t see
   REQUIRE_FALSE(run.timed_out);
   CHECK(compare(run.bp, ref) == "");
   CHECK(run.bundles == stats.bundles);
-  if (!c.leap) CHECK(run.samples == stats.samples);
+  // Without leaping and without done lanes the samples are data-independent: the same count.
+  // (firsthit / composite stop on feedback that may be some cycles old: more samples.)
+  const bool stops = c.mode == tvr::Mode::FirstHit || c.mode == tvr::Mode::Composite;
+  if (!c.leap && !stops) CHECK(run.samples == stats.samples);
+  if (stops) CHECK(run.samples >= stats.samples);
   dut->final();
 }
 
@@ -93,13 +97,13 @@ const double kViews[][2] = {{0, 0}, {35, 20}, {-120, -30}, {80, 10}, {10, 75}, {
 
 }  // namespace
 
-TEST_CASE("raycaster: every mode and view matches the reference, P = 4", "[rtl][image]") {
+TEST_CASE("raycaster: every mode and view matches the reference at P 4", "[rtl][image]") {
   for (auto m : kModes)
     for (bool leap : {true, false})
       for (auto& v : kViews) check<Vtvr_raycaster_p4>({"sphere:24", v[0], v[1], m, leap}, 4, 0, 0.0, 1);
 }
 
-TEST_CASE("raycaster: every mode matches the reference, P = 1", "[rtl][image]") {
+TEST_CASE("raycaster: every mode matches the reference at P 1", "[rtl][image]") {
   for (auto m : kModes)
     for (bool leap : {true, false})
       for (auto& v : {kViews[1], kViews[2], kViews[4]})
@@ -114,7 +118,7 @@ TEST_CASE("raycaster: long random latency and back-pressure change no pixel", "[
   }
 }
 
-TEST_CASE("raycaster: larger phantoms, many views", "[rtl][image][slow]") {
+TEST_CASE("raycaster: larger phantoms and many views", "[rtl][image][slow]") {
   uint32_t seed = 100;
   for (const char* ph : {"shepp-logan:48", "box:40", "torus:40"})
     for (auto m : kModes)

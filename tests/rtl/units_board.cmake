@@ -7,6 +7,8 @@ add_executable(tvr_board_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
                ${CMAKE_CURRENT_LIST_DIR}/test_axi_read_master.cpp)
 target_include_directories(tvr_board_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(tvr_board_tests PRIVATE Catch2::Catch2 tvr_warnings)
+# Verilator's own headers trip -Wextra.
+target_compile_options(tvr_board_tests PRIVATE -Wno-unused-parameter)
 
 # One model per AXI configuration: PREFIX, then the parameters.
 foreach(cfg "axi_p1_d32_b1;1;32;1;2" "axi_p4_d64_b4;4;64;4;4" "axi_p8_d128_b2;8;128;2;4")
@@ -21,16 +23,25 @@ foreach(cfg "axi_p1_d32_b1;1;32;1;2" "axi_p4_d64_b4;4;64;4;4" "axi_p8_d128_b2;8;
                    -GMaxBursts=${maxb} -GQueueDepth=16)
 endforeach()
 
-# The UART bridge bench needs the whole core (rtl/rtl.f) and the reference library.
-if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/rtl.f AND EXISTS ${CMAKE_SOURCE_DIR}/rtl/tvr_top.sv
-   AND TARGET tvr_ref)
+# The UART bridge bench needs the whole core (rtl/rtl.f, complete: tb/ says so with
+# TVR_SIM_AVAILABLE) and the reference library.
+get_property(_board_sim GLOBAL PROPERTY TVR_SIM_AVAILABLE)
+get_property(_board_core_sources GLOBAL PROPERTY TVR_RTL_SOURCES)
+if(_board_sim AND TARGET tvr_ref)
+  file(STRINGS ${TVR_BOARD_RTL}/board.f _board_lines)
+  set(_board_sources "")
+  foreach(_line IN LISTS _board_lines)
+    string(STRIP "${_line}" _line)
+    if(NOT _line STREQUAL "" AND NOT _line MATCHES "^//")
+      list(APPEND _board_sources ${TVR_BOARD_RTL}/${_line})
+    endif()
+  endforeach()
   target_sources(tvr_board_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/test_uart_bridge.cpp)
   target_link_libraries(tvr_board_tests PRIVATE tvr_ref)
-  target_compile_definitions(tvr_board_tests PRIVATE TVR_BOARD_UART_BENCH=1)
   verilate(tvr_board_tests PREFIX Vboard_core TOP_MODULE tvr_board_core
-    INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl
-    VERILATOR_ARGS -Wall -f ${CMAKE_SOURCE_DIR}/rtl/rtl.f -f ${TVR_BOARD_RTL}/board_core.f
-                   -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4)
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
+    VERILATOR_ARGS -Wall -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4
+    OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 endif()
 
-catch_discover_tests(tvr_board_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 900)
+catch_discover_tests(tvr_board_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 900 LABELS rtl)

@@ -1,0 +1,9 @@
+// board.f: the board-level RTL after rtl/rtl.f (paths relative to this file: verilator -F).
+// Board tops (tvr_board_<board>.sv) are added by each flow in scripts/.
+tvr_uart_rx.sv
+tvr_uart_tx.sv
+tvr_uart_bridge.sv
+tvr_bram_volume.sv
+tvr_axi_read_master.sv
+tvr_reset_sync.sv
+tvr_board_core.sv

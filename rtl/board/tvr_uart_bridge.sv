@@ -1,0 +1,258 @@
+// tvr_uart_bridge: a byte protocol over the UART that drives the core.
+//   Host -> board commands (multi-byte fields little endian):
+//     'W' 0x57 addr16 data32          AXI4-Lite write          reply: status
+//     'R' 0x52 addr16                 AXI4-Lite read           reply: status, data32
+//     'V' 0x56 index32 count32 bytes  volume bytes to the flat indices index .. index+count-1
+//                                     (tvr_bram_volume: flat = word * P + bank)  reply: status
+//     'P' 0x50 count32                read count pixels of the pixel stream, 6 bytes each
+//                                     (r, g, b, a, depth lo, depth hi)  reply: pixels, status
+//     'I' 0x49                        ping                     reply: status
+//     any other byte                  reply 0xEE (lets the host resynchronise)
+//   status = 0xA0 | bit 3: a received byte was lost (framing error or overrun) since the last
+//   status | bit 2 ('P'): tuser was not set on exactly the first pixel | bits 1:0: AXI resp.
+//   Pixels are streamed, not buffered: px_tready_o is high only while the UART can take a
+//   pixel, so the core waits on its own pixel stream (the frame runs at the UART's pace).
+//   The host may send 'W' and 'V' back to back; it waits for the reply of 'R' and 'P'.
+//   Twin: scripts/tvr_host.py (the host side) and the UART model in test_uart_bridge.cpp.
+module tvr_uart_bridge (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  // UART bytes
+  input  logic        rx_valid_i,
+  input  logic [7:0]  rx_data_i,
+  input  logic        rx_err_i,
+  output logic        tx_valid_o,
+  input  logic        tx_ready_i,
+  output logic [7:0]  tx_data_o,
+  // AXI4-Lite master to the core's register block
+  output logic [11:0] m_axil_awaddr,
+  output logic        m_axil_awvalid,
+  input  logic        m_axil_awready,
+  output logic [31:0] m_axil_wdata,
+  output logic [3:0]  m_axil_wstrb,
+  output logic        m_axil_wvalid,
+  input  logic        m_axil_wready,
+  input  logic [1:0]  m_axil_bresp,
+  input  logic        m_axil_bvalid,
+  output logic        m_axil_bready,
+  output logic [11:0] m_axil_araddr,
+  output logic        m_axil_arvalid,
+  input  logic        m_axil_arready,
+  input  logic [31:0] m_axil_rdata,
+  input  logic [1:0]  m_axil_rresp,
+  input  logic        m_axil_rvalid,
+  output logic        m_axil_rready,
+  // volume loader
+  output logic        vol_wr_valid_o,
+  output logic [31:0] vol_wr_index_o,
+  output logic [7:0]  vol_wr_data_o,
+  // the core's pixel stream
+  input  logic        px_tvalid_i,
+  output logic        px_tready_o,
+  input  logic [47:0] px_tdata_i,
+  input  logic        px_tuser_i,
+  input  logic        px_tlast_i
+);
+  localparam logic [7:0] OpWrite = 8'h57, OpRead = 8'h52, OpVolume = 8'h56, OpPixels = 8'h50,
+                         OpPing = 8'h49, ReplyBadOp = 8'hEE, StatusBase = 8'hA0;
+
+  typedef enum logic [3:0] {
+    StOp, StArgs, StAxiW, StAxiB, StAxiAr, StAxiR, StVolume, StPixels, StEmit
+  } state_e;
+
+  state_e state_q, ret_q;     // ret_q: where StEmit goes when its bytes are queued
+  logic [7:0]  op_q;
+  logic [63:0] arg_q;
+  logic [3:0]  arg_n_q;       // argument bytes still to come
+  logic [3:0]  arg_i_q;
+  logic [31:0] count_q, index_q;
+  logic        aw_done_q, w_done_q;
+  logic [47:0] emit_q;        // bytes to queue, LSB first
+  logic [2:0]  emit_n_q;
+  logic        lost_q, sync_err_q, first_px_q;
+  logic        rx_pend_q;
+  logic [7:0]  rx_byte_q;
+
+  // One-byte holding register: the FSM may be busy for a few cycles when a byte lands.
+  logic rx_take;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      rx_pend_q <= 1'b0;
+      rx_byte_q <= 8'd0;
+    end else begin
+      if (rx_take) rx_pend_q <= 1'b0;
+      if (rx_valid_i) begin
+        rx_pend_q <= 1'b1;
+        rx_byte_q <= rx_data_i;
+      end
+    end
+  end
+
+  // TX queue, 8 bytes.
+  logic [7:0] txq_mem [8];
+  logic [2:0] txq_wr_q, txq_rd_q;
+  logic [3:0] txq_count_q;
+  logic       txq_push, txq_pop;
+  logic [7:0] txq_in;
+  assign txq_pop    = tx_valid_o && tx_ready_i;
+  assign tx_valid_o = txq_count_q != 4'd0;
+  assign tx_data_o  = txq_mem[txq_rd_q];
+  always_ff @(posedge clk_i) begin
+    if (txq_push) txq_mem[txq_wr_q] <= txq_in;
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      txq_wr_q    <= '0;
+      txq_rd_q    <= '0;
+      txq_count_q <= '0;
+    end else begin
+      if (txq_push) txq_wr_q <= txq_wr_q + 3'd1;
+      if (txq_pop)  txq_rd_q <= txq_rd_q + 3'd1;
+      txq_count_q <= txq_count_q + 4'(txq_push) - 4'(txq_pop);
+    end
+  end
+  assign txq_push = state_q == StEmit && emit_n_q != 3'd0 && txq_count_q != 4'd8;
+  assign txq_in   = emit_q[7:0];
+
+  assign rx_take = rx_pend_q && (state_q == StOp || state_q == StArgs || state_q == StVolume);
+
+  logic [7:0] status;
+  assign status = StatusBase | {4'd0, lost_q, 3'd0};
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q    <= StOp;
+      ret_q      <= StOp;
+      op_q       <= 8'd0;
+      arg_q      <= '0;
+      arg_n_q    <= '0;
+      arg_i_q    <= '0;
+      count_q    <= '0;
+      index_q    <= '0;
+      aw_done_q  <= 1'b0;
+      w_done_q   <= 1'b0;
+      emit_q     <= '0;
+      emit_n_q   <= '0;
+      lost_q     <= 1'b0;
+      sync_err_q <= 1'b0;
+      first_px_q <= 1'b0;
+    end else begin
+      if (rx_err_i || (rx_valid_i && rx_pend_q && !rx_take)) lost_q <= 1'b1;
+      unique case (state_q)
+        StOp: if (rx_take) begin
+          op_q    <= rx_byte_q;
+          arg_q   <= '0;
+          arg_i_q <= '0;
+          ret_q   <= StOp;
+          unique case (rx_byte_q)
+            OpWrite:  begin arg_n_q <= 4'd6; state_q <= StArgs; end
+            OpRead:   begin arg_n_q <= 4'd2; state_q <= StArgs; end
+            OpVolume: begin arg_n_q <= 4'd8; state_q <= StArgs; end
+            OpPixels: begin arg_n_q <= 4'd4; state_q <= StArgs; end
+            OpPing:   begin emit_q <= {40'd0, status}; emit_n_q <= 3'd1; lost_q <= 1'b0;
+                            state_q <= StEmit; end
+            default:  begin emit_q <= {40'd0, ReplyBadOp}; emit_n_q <= 3'd1; state_q <= StEmit; end
+          endcase
+        end
+        StArgs: if (rx_take) begin
+          arg_q[{arg_i_q[2:0], 3'b000} +: 8] <= rx_byte_q;
+          arg_i_q <= arg_i_q + 4'd1;
+          arg_n_q <= arg_n_q - 4'd1;
+          if (arg_n_q == 4'd1) begin
+            unique case (op_q)
+              OpWrite:  begin aw_done_q <= 1'b0; w_done_q <= 1'b0; state_q <= StAxiW; end
+              OpRead:   state_q <= StAxiAr;
+              OpVolume: begin
+                index_q <= arg_q[31:0];
+                count_q <= {rx_byte_q, arg_q[55:32]};
+                state_q <= StVolume;
+              end
+              default:  begin  // OpPixels
+                count_q    <= {rx_byte_q, arg_q[23:0]};
+                sync_err_q <= 1'b0;
+                first_px_q <= 1'b1;
+                state_q    <= StPixels;
+              end
+            endcase
+          end
+        end
+        StAxiW: begin
+          if (m_axil_awready) aw_done_q <= 1'b1;
+          if (m_axil_wready)  w_done_q  <= 1'b1;
+          if ((aw_done_q || m_axil_awready) && (w_done_q || m_axil_wready)) state_q <= StAxiB;
+        end
+        StAxiB: if (m_axil_bvalid) begin
+          emit_q   <= {40'd0, status | {6'd0, m_axil_bresp}};
+          emit_n_q <= 3'd1;
+          lost_q   <= 1'b0;
+          state_q  <= StEmit;
+        end
+        StAxiAr: if (m_axil_arready) state_q <= StAxiR;
+        StAxiR: if (m_axil_rvalid) begin
+          emit_q   <= {8'd0, m_axil_rdata, status | {6'd0, m_axil_rresp}};
+          emit_n_q <= 3'd5;
+          lost_q   <= 1'b0;
+          state_q  <= StEmit;
+        end
+        StVolume: begin
+          if (count_q == 32'd0) begin
+            emit_q   <= {40'd0, status};
+            emit_n_q <= 3'd1;
+            lost_q   <= 1'b0;
+            state_q  <= StEmit;
+          end else if (rx_take) begin
+            index_q <= index_q + 32'd1;
+            count_q <= count_q - 32'd1;
+          end
+        end
+        StPixels: begin
+          if (count_q == 32'd0) begin
+            emit_q   <= {40'd0, status | {5'd0, sync_err_q, 2'd0}};
+            emit_n_q <= 3'd1;
+            lost_q   <= 1'b0;
+            state_q  <= StEmit;
+          end else if (px_tvalid_i) begin  // px_tready_o is high here
+            if (px_tuser_i != first_px_q) sync_err_q <= 1'b1;
+            first_px_q <= 1'b0;
+            count_q    <= count_q - 32'd1;
+            emit_q     <= px_tdata_i;
+            emit_n_q   <= 3'd6;
+            ret_q      <= StPixels;
+            state_q    <= StEmit;
+          end
+        end
+        StEmit: begin
+          if (txq_push) begin
+            emit_q   <= {8'd0, emit_q[47:8]};
+            emit_n_q <= emit_n_q - 3'd1;
+          end
+          if (emit_n_q == 3'd0 || (txq_push && emit_n_q == 3'd1)) begin
+            state_q <= ret_q;
+            ret_q   <= StOp;
+          end
+        end
+        default: state_q <= StOp;
+      endcase
+    end
+  end
+
+  // A pixel is taken in StPixels only; its 6 bytes are queued (StEmit) before the next one.
+  assign px_tready_o = state_q == StPixels && count_q != 32'd0;
+
+  assign m_axil_awaddr  = arg_q[11:0];
+  assign m_axil_awvalid = state_q == StAxiW && !aw_done_q;
+  assign m_axil_wdata   = arg_q[47:16];
+  assign m_axil_wstrb   = 4'hF;
+  assign m_axil_wvalid  = state_q == StAxiW && !w_done_q;
+  assign m_axil_bready  = state_q == StAxiB;
+  assign m_axil_araddr  = arg_q[11:0];
+  assign m_axil_arvalid = state_q == StAxiAr;
+  assign m_axil_rready  = state_q == StAxiR;
+
+  assign vol_wr_valid_o = state_q == StVolume && count_q != 32'd0 && rx_take;
+  assign vol_wr_index_o = index_q;
+  assign vol_wr_data_o  = rx_byte_q;
+
+  logic unused;
+  assign unused = ^{arg_q[63:56], arg_q[15:12], px_tlast_i};
+endmodule

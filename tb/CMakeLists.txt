@@ -1,0 +1,58 @@
+# The Verilator testbench: tvr_top verilated twice (P = 4 and P = 1, FST tracing), the frame
+# runner library tvr_sim (sim.h) and the CLIs tvr-sim (P = 4) and tvr-sim-p1 (P = 1).
+# The core's files come from rtl/rtl.f, the waivers from rtl/tvr.vlt.
+
+file(STRINGS ${CMAKE_SOURCE_DIR}/rtl/rtl.f _tvr_rtl_lines)
+set(TVR_RTL_SOURCES "")
+set(_tvr_rtl_missing "")
+foreach(_line IN LISTS _tvr_rtl_lines)
+  string(STRIP "${_line}" _line)
+  if(_line STREQUAL "" OR _line MATCHES "^//")
+    continue()
+  endif()
+  set(_file ${CMAKE_SOURCE_DIR}/rtl/${_line})
+  list(APPEND TVR_RTL_SOURCES ${_file})
+  if(NOT EXISTS ${_file})
+    list(APPEND _tvr_rtl_missing ${_line})
+  endif()
+endforeach()
+set_property(GLOBAL PROPERTY TVR_RTL_SOURCES ${TVR_RTL_SOURCES})
+set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/rtl.f)
+
+if(_tvr_rtl_missing)
+  message(WARNING "tvr-sim is not built: rtl/rtl.f names files that do not exist yet: ${_tvr_rtl_missing}")
+  set_property(GLOBAL PROPERTY TVR_SIM_AVAILABLE OFF)
+  return()
+endif()
+set_property(GLOBAL PROPERTY TVR_SIM_AVAILABLE ON)
+
+set(TVR_MEM_ADDR_W 24)
+set(TVR_MAX_BP 512)
+
+add_library(tvr_sim STATIC sim.cpp sim_p4.cpp sim_p1.cpp mem_model.cpp)
+target_include_directories(tvr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tvr_sim PUBLIC tvr_ref)
+target_compile_definitions(tvr_sim PUBLIC TVR_SIM_HAVE_P4 TVR_SIM_HAVE_P1 TVR_MEM_ADDR_W=${TVR_MEM_ADDR_W})
+target_compile_options(tvr_sim PRIVATE -Wno-unused-parameter)
+
+foreach(_p 4 1)
+  verilate(tvr_sim
+    PREFIX Vtvr_top_p${_p}
+    TOP_MODULE tvr_top
+    TRACE_FST
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${TVR_RTL_SOURCES}
+    VERILATOR_ARGS -Wall -GLanes=${_p} -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_MAX_BP} -GMaxBpH=${TVR_MAX_BP}
+                   --x-assign unique --x-initial unique
+    OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+endforeach()
+
+foreach(_p 4 1)
+  if(_p EQUAL 4)
+    set(_exe tvr-sim)
+  else()
+    set(_exe tvr-sim-p${_p})
+  endif()
+  add_executable(${_exe} tvr_sim.cpp)
+  target_link_libraries(${_exe} PRIVATE tvr_sim tvr_warnings)
+  target_compile_definitions(${_exe} PRIVATE TVR_SIM_LANES=${_p})
+endforeach()

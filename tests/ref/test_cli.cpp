@@ -1,0 +1,183 @@
+// Tests of the command line: the shared parser (in process) and the `tvr` binary (exit codes,
+// messages, outputs written only on success).
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tvr/cli_options.h"
+#include "tvr/image_io.h"
+#include "tvr/tf.h"
+
+using namespace tvr;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+std::filesystem::path tmp_dir() {
+  static const std::filesystem::path d = [] {
+    auto p = std::filesystem::temp_directory_path() / ("tvr_test_cli_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Run tvr_run(const std::string& args) {
+  const auto out = tmp_dir() / "stdout.txt", err = tmp_dir() / "stderr.txt";
+  const std::string cmd = std::string("'") + TVR_TVR_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const int st = std::system(cmd.c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+}
+
+CliOptions parse(const std::vector<std::string>& args) { return CliParser("tvr").parse(args); }
+
+}  // namespace
+
+TEST_CASE("cli: the parser fills the options", "[ref]") {
+  const CliOptions o = parse({"render", "--phantom", "sphere:32", "--mode", "composite", "--tf", "ct-bone", "--lanes", "8",
+                              "--viewport", "100x50", "--vpn", "1,-2,0.5", "--opacity-limit=0.5", "--no-leap",
+                              "--template", "projections", "--out", "x.png", "--threads", "3"});
+  CHECK(o.command == "render");
+  CHECK(o.source == "sphere:32");
+  CHECK(o.volume.phantom);
+  CHECK(o.render.mode == Mode::Composite);
+  CHECK(o.render.tf == tf_preset("ct-bone"));
+  CHECK(o.render.tf_set);
+  CHECK(o.render.lanes == 8);
+  CHECK(o.view.viewport_w == 100);
+  CHECK(o.view.viewport_h == 50);
+  CHECK(o.view.vpn.y == -2);
+  CHECK(o.render.opacity_limit == 0.5);
+  CHECK_FALSE(o.render.leap);
+  CHECK(o.render.template_method == TemplateMethod::Projections);
+  CHECK(o.threads == 3);
+  const CliOptions s = parse({"slice", "vol.nrrd", "--preset", "coronal", "--position", "0.25", "--trilinear", "--out", "s.png"});
+  CHECK(s.command == "slice");
+  CHECK(s.source == "vol.nrrd");
+  CHECK(*s.slice.preset == "coronal");
+  CHECK(s.slice.position == 0.25);
+  CHECK(s.slice.trilinear);
+  const CliOptions a = parse({"render", "--phantom", "box", "--azimuth", "90", "--out", "a.png", "--shading", "phong", "--smooth", "3,30"});
+  CHECK(a.view.vpn.x == Approx(1));
+  CHECK(a.view.vpn.z == Approx(0).margin(1e-12));
+  CHECK(a.render.smooth_k == 3);
+  CHECK(a.render.smooth_thr == Approx(std::cos(30 * M_PI / 180)));
+}
+
+TEST_CASE("cli: extra flags of another program", "[ref]") {
+  CliParser p("tvr-sim");
+  int latency = 0;
+  bool trace = false;
+  p.add_option("--mem-latency", "N", "memory latency in cycles", [&](const std::string& v) { latency = int(parse_int("--mem-latency", v, 0, 1000)); });
+  p.add_switch("--trace", "write a waveform", [&] { trace = true; });
+  p.parse(std::vector<std::string>{"render", "--phantom", "box", "--mem-latency", "12", "--trace", "--stats"});
+  CHECK(latency == 12);
+  CHECK(trace);
+  CHECK_THAT(p.usage(), Catch::Contains("--mem-latency N"));
+  CHECK_THROWS_WITH(p.parse(std::vector<std::string>{"render", "--phantom", "box", "--mem-latency", "x", "--stats"}),
+                    Catch::Contains("--mem-latency: 'x' is not an integer"));
+}
+
+TEST_CASE("cli: bad command lines are usage errors with clear messages", "[ref]") {
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"render", "--phantom", "box", "--frob", "--out", "x.png"}, "unknown flag '--frob'"},
+      {{"render", "--phantom", "box", "--out"}, "--out: missing value"},
+      {{"render", "--phantom", "box", "--threshold", "12a", "--out", "x.png"}, "--threshold: '12a' is not an integer"},
+      {{"render", "--phantom", "box", "--threshold", "300", "--out", "x.png"}, "--threshold: 300 is out of range (0..255)"},
+      {{"render", "--phantom", "box", "--lanes", "3", "--out", "x.png"}, "--lanes: 3 is not 1, 2, 4 or 8"},
+      {{"render", "--phantom", "box", "--vpn", "1,0", "--out", "x.png"}, "--vpn: '1,0' has 2 numbers, expected 3"},
+      {{"render", "--phantom", "box", "--vpn", "0,0,0", "--out", "x.png"}, "--vpn: '0,0,0' is the zero vector"},
+      {{"render", "--phantom", "box", "--azimuth", "10", "--vpn", "1,0,0", "--out", "x.png"}, "--azimuth/--elevation and --vpn/--vup"},
+      {{"render", "--phantom", "box", "--shading", "phong", "--mode", "mip", "--out", "x.png"}, "--shading phong needs a surface"},
+      {{"render", "--phantom", "box", "--smooth", "3,20", "--out", "x.png"}, "--smooth needs --shading phong"},
+      {{"render", "--phantom", "box", "--mode", "xray", "--out", "x.png"}, "--mode: 'xray' is not one of"},
+      {{"render", "--phantom", "box", "--viewport", "2000x10", "--out", "x.png"}, "--viewport: 2000 is out of range"},
+      {{"render", "--phantom", "box", "--trilinear", "--out", "x.png"}, "--trilinear is a slice flag"},
+      {{"slice", "--phantom", "box", "--mode", "mip", "--out", "x.png"}, "--mode is a render flag"},
+      {{"render", "vol.raw", "--phantom", "box", "--out", "x.png"}, "both a volume file"},
+      {{"render", "--phantom", "box", "--dims", "4x4x4", "--out", "x.png"}, "--dims applies to raw files"},
+      {{"render", "--out", "x.png"}, "missing SOURCE"},
+      {{"draw", "--phantom", "box", "--out", "x.png"}, "unknown command 'draw'"},
+      {{"render", "--phantom", "box"}, "nothing to do"},
+      {{"render", "--phantom", "box", "--out", "a.png", "--out", "b.png"}, "--out given twice"},
+      {{"render", "--phantom", "box", "--mode", "composite", "--tf", "/nonexistent.tf", "--out", "x.png"}, "/nonexistent.tf"},
+      {{"render", "--phantom", "box", "--tf", "gray", "--out", "x.png"}, "--tf applies to --mode composite only"},
+  };
+  for (const auto& [args, msg] : cases) {
+    INFO(msg);
+    CHECK_THROWS_AS(parse(args), UsageError);
+    CHECK_THROWS_WITH(parse(args), Catch::Contains(msg));
+  }
+}
+
+TEST_CASE("cli: transfer function files", "[ref]") {
+  const TransferFunction tf = parse_tf("# ramp\n0 0 0 0 0\n\n100 200 100 50 255  # end\n", "t.tf");
+  CHECK(tf[0] == 0);
+  CHECK(tf[50] == pack_rgba(100, 50, 25, 128));  // 127.5 rounds up
+  CHECK(tf[100] == pack_rgba(200, 100, 50, 255));
+  CHECK(tf[255] == tf[100]);
+  CHECK_THROWS_WITH(parse_tf("0 0 0 0 0\n0 1 1 1 1\n", "t.tf"), Catch::Contains("t.tf:2") && Catch::Contains("does not increase"));
+  CHECK_THROWS_WITH(parse_tf("0 0 0 0\n", "t.tf"), Catch::Contains("t.tf:1") && Catch::Contains("expected 5 numbers"));
+  CHECK_THROWS_WITH(parse_tf("0 0 0 0 256\n", "t.tf"), Catch::Contains("outside 0..255"));
+  CHECK_THROWS_WITH(parse_tf("0 x 0 0 0\n", "t.tf"), Catch::Contains("'x' is not an integer"));
+  CHECK_THROWS_WITH(parse_tf("# nothing\n", "t.tf"), Catch::Contains("no control points"));
+  // The example files are the presets.
+  CHECK(load_tf(std::string(TVR_SOURCE_DIR) + "/ref/tf/ct-bone.tf") == tf_preset("ct-bone"));
+  CHECK(load_tf(std::string(TVR_SOURCE_DIR) + "/ref/tf/mri.tf") == tf_preset("mri"));
+}
+
+TEST_CASE("cli: the tvr binary's exit codes, messages and outputs", "[ref]") {
+  const std::string out = (tmp_dir() / "frame.png").string();
+  std::filesystem::remove(out);
+
+  Run r = tvr_run("render --phantom sphere:24 --viewport 40x30 --azimuth 20 --elevation 10 --out '" + out + "' --stats");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("samples") && Catch::Contains("bricks leaped") && Catch::Contains("voxels visited") &&
+                        Catch::Contains("psnr"));
+  REQUIRE(std::filesystem::exists(out));
+  const Image img = read_image(out);
+  CHECK(img.w == 40);
+  CHECK(img.h == 30);
+
+  r = tvr_run("render --phantom sphere:24 --frob");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("unknown flag '--frob'"));
+
+  r = tvr_run("render --phantom sphere:24 --threshold");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--threshold: missing value"));
+
+  r = tvr_run("render --phantom sphere:24 --shading phong --mode minip --out x.png");
+  CHECK(r.code == 2);
+
+  // Render errors: exit 1, no output.
+  const std::string missing = (tmp_dir() / "no_such_volume.nrrd").string();
+  const std::string out2 = (tmp_dir() / "never.png").string();
+  r = tvr_run("render '" + missing + "' --out '" + out2 + "'");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.err, Catch::Contains("no_such_volume.nrrd"));
+  CHECK_FALSE(std::filesystem::exists(out2));
+  r = tvr_run("render --phantom nosuch --out '" + out2 + "'");
+  CHECK(r.code == 1);
+  CHECK_FALSE(std::filesystem::exists(out2));
+
+  r = tvr_run("--help");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("--opacity-limit"));
+}

@@ -1,0 +1,91 @@
+// Tests of tvr::ideal_render and tvr::psnr: the float renderer agrees with the fixed-point
+// pipeline to a stated PSNR for every mode.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "tvr/error.h"
+#include "tvr/ideal.h"
+#include "tvr/renderer.h"
+#include "tvr/view.h"
+
+using namespace tvr;
+
+namespace {
+
+Image gray_image(int w, int h, uint32_t v) {
+  Image img;
+  img.w = w;
+  img.h = h;
+  img.rgba.assign(size_t(w) * h, gray_rgba(v));
+  img.depth.assign(size_t(w) * h, kNoDepth);
+  return img;
+}
+
+struct ModeCase {
+  const char* name;
+  Mode mode;
+  bool shade;
+  NormalMethod normals;
+  int smooth_k;
+  double floor_db;
+};
+
+}  // namespace
+
+TEST_CASE("psnr: identical, known error, size mismatch", "[ref]") {
+  const Image a = gray_image(4, 4, 100);
+  CHECK(psnr(a, a) == std::numeric_limits<double>::infinity());
+  Image b = a;
+  b.rgba[0] = gray_rgba(110);  // 3 channels off by 10 of 48: mse = 300 / 48
+  CHECK(psnr(a, b) == Approx(10 * std::log10(255.0 * 255.0 * 48 / 300)));
+  b.rgba[1] = pack_rgba(100, 100, 100, 0);  // alpha does not count
+  CHECK(psnr(a, b) == Approx(10 * std::log10(255.0 * 255.0 * 48 / 300)));
+  CHECK_THROWS_WITH(psnr(a, gray_image(4, 5, 0)), Catch::Contains("size"));
+}
+
+TEST_CASE("ideal: axis-aligned nearest MIP equals the fixed-point MIP", "[ref]") {
+  const Volume vol = make_phantom("shepp-logan:32");
+  View view;
+  view.viewport_w = 32, view.viewport_h = 32;
+  RenderOptions opt;
+  opt.mode = Mode::Mip;
+  opt.bilinear = false;
+  const Image fixed = render_frame(make_frame_config(vol, view, opt), vol, 1).image;
+  const Image ideal = ideal_render(vol, view, opt, IdealSampling::Nearest);
+  CHECK(psnr(fixed, ideal) == std::numeric_limits<double>::infinity());
+}
+
+TEST_CASE("ideal: fixed point against float, every mode", "[ref][image]") {
+  const ModeCase cases[] = {
+      {"firsthit", Mode::FirstHit, false, NormalMethod::Polygon, 0, 25},
+      {"firsthit phong polygon", Mode::FirstHit, true, NormalMethod::Polygon, 0, 25},
+      {"firsthit phong polygon K=5", Mode::FirstHit, true, NormalMethod::Polygon, 5, 25},
+      {"firsthit phong gradient", Mode::FirstHit, true, NormalMethod::Gradient, 0, 25},
+      {"average", Mode::Average, false, NormalMethod::Polygon, 0, 25},
+      {"mip", Mode::Mip, false, NormalMethod::Polygon, 0, 25},
+      {"minip", Mode::MinIp, false, NormalMethod::Polygon, 0, 25},
+      {"composite", Mode::Composite, false, NormalMethod::Polygon, 0, 25},
+      {"composite phong", Mode::Composite, true, NormalMethod::Polygon, 3, 25},
+  };
+  for (const char* phantom : {"shepp-logan:64", "sphere:64"}) {
+    const Volume vol = make_phantom(phantom);
+    View view;
+    view_from_angles(30, 20, view);
+    view.viewport_w = 128, view.viewport_h = 128;
+    for (const ModeCase& mc : cases) {
+      RenderOptions opt;
+      opt.mode = mc.mode;
+      opt.shade = mc.shade;
+      opt.normals = mc.normals;
+      opt.smooth_k = mc.smooth_k;
+      opt.threshold = 60;
+      const Image fixed = render_frame(make_frame_config(vol, view, opt), vol, 2).image;
+      const double tri = psnr(fixed, ideal_render(vol, view, opt, IdealSampling::Trilinear));
+      const double nn = psnr(fixed, ideal_render(vol, view, opt, IdealSampling::Nearest));
+      WARN(phantom << " " << mc.name << ": PSNR vs ideal trilinear " << tri << " dB, nearest " << nn << " dB");
+      CHECK(std::max(tri, nn) > mc.floor_db);
+    }
+  }
+}

@@ -1,0 +1,36 @@
+# RTL tests: the unit benches of each part (units_*.cmake, when present), the core-level
+# tests of tvr_top (registers, errors) and the whole-frame image tests (tests/image/) through
+# the testbench library tvr_sim, and the lint checks of scripts/lint.sh.
+foreach(_units units_raycast units_shade units_board)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_units}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${_units}.cmake)
+  endif()
+endforeach()
+
+# Lint as tests (the same script as `make lint`).
+add_test(NAME lint/verilator COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint.sh --verilator
+         --log-dir ${CMAKE_BINARY_DIR}/lint)
+add_test(NAME lint/yosys COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint.sh --yosys --log-dir ${CMAKE_BINARY_DIR}/lint)
+set_tests_properties(lint/verilator lint/yosys PROPERTIES LABELS "rtl;lint" TIMEOUT 1200)
+
+get_property(_sim GLOBAL PROPERTY TVR_SIM_AVAILABLE)
+if(NOT _sim)
+  message(WARNING "the tvr_top and image tests are not built: the testbench is not (see tb/)")
+  return()
+endif()
+
+add_executable(tvr_top_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_regmap.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_top.cpp)
+target_link_libraries(tvr_top_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
+target_compile_definitions(tvr_top_tests PRIVATE TVR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# [slow] cases get the ctest label "slow" (make test-fast leaves them out).
+catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS rtl)
+catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 1800 LABELS "rtl;slow")
+
+file(GLOB _image_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/image/*.cpp)
+add_executable(tvr_image_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp ${_image_tests})
+target_include_directories(tvr_image_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/image)
+target_link_libraries(tvr_image_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
+target_compile_definitions(tvr_image_tests PRIVATE TVR_DATA_DIR="${TVR_DATA_DIR}")
+catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS image)
+catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS "image;slow")

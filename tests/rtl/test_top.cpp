@@ -1,0 +1,113 @@
+// tvr_top through the testbench (tb/sim.h): a bad register value ends the frame at once with
+// the error code of tvr_csr's checks (the twin of FrameConfig::validate()), for P = 4 and 1.
+#include <catch2/catch.hpp>
+
+#include <functional>
+
+#include "compare.h"
+#include "sim.h"
+#include "tvr/regmap.h"
+#include "tvr/renderer.h"
+#include "tvr/view.h"
+
+namespace {
+
+tvr::FrameConfig small_config(const tvr::Volume& vol, uint32_t lanes) {
+  tvr::View view;
+  view.viewport_w = view.viewport_h = 16;
+  tvr::RenderOptions opt;
+  opt.lanes = lanes;
+  return tvr::make_frame_config(vol, view, opt);
+}
+
+struct BadCase {
+  const char* what;
+  std::function<void(tvr::FrameConfig&)> edit;
+  uint32_t code;
+};
+
+}  // namespace
+
+TEST_CASE("top: a bad register value ends the frame at once with its error code", "[rtl]") {
+  namespace r = tvr::reg;
+  const std::vector<BadCase> cases = {
+      {"stride_y", [](tvr::FrameConfig& c) { c.stride_y += 1; }, r::kErrVolume},
+      {"stride_z", [](tvr::FrameConfig& c) { c.stride_z = 0; }, r::kErrVolume},
+      {"line num > den", [](tvr::FrameConfig& c) { c.line_a.num = c.line_a.den + 1; }, r::kErrLine},
+      {"line den = 0", [](tvr::FrameConfig& c) { c.line_b.den = 0; c.line_b.init = 0; c.line_b.num = 0; }, r::kErrLine},
+      {"line init >= den", [](tvr::FrameConfig& c) { c.line_b.init = c.line_b.den; }, r::kErrLine},
+      {"bp_w = 0", [](tvr::FrameConfig& c) { c.bp_w = 0; }, r::kErrBasePlane},
+      {"bp_h = 513", [](tvr::FrameConfig& c) { c.bp_h = 513; }, r::kErrBasePlane},
+      {"i0 > 0", [](tvr::FrameConfig& c) { c.i0 = 3; }, r::kErrBasePlane},
+      {"out_w = 0", [](tvr::FrameConfig& c) { c.out_w = 0; }, r::kErrViewport},
+      {"out_h = 1025", [](tvr::FrameConfig& c) { c.out_h = 1025; }, r::kErrViewport},
+      {"mode 6", [](tvr::FrameConfig& c) { c.mode = tvr::Mode(6); }, r::kErrMode},
+      {"smooth_k 4", [](tvr::FrameConfig& c) { c.smooth_k = 4; }, r::kErrMode},
+      {"max_jump 0", [](tvr::FrameConfig& c) { c.max_jump = 0; }, r::kErrMode},
+      {"shading mip", [](tvr::FrameConfig& c) { c.mode = tvr::Mode::Mip; c.shade = true; }, r::kErrMode},
+      {"k_axis 3", [](tvr::FrameConfig& c) { c.k_axis = 3; }, r::kErrAxes},
+      {"opacity > 1", [](tvr::FrameConfig& c) { c.opacity_limit = 70000; }, r::kErrParam},
+      {"smooth_thr", [](tvr::FrameConfig& c) { c.smooth_thr = 20000; }, r::kErrParam},
+      {"light", [](tvr::FrameConfig& c) { c.light[2] = -17000; }, r::kErrParam},
+      {"normal scale 0", [](tvr::FrameConfig& c) { c.normal_scale[1] = 0; }, r::kErrParam},
+      {"ka", [](tvr::FrameConfig& c) { c.ka = 300; }, r::kErrParam},
+      {"first failing check wins: mode before viewport", [](tvr::FrameConfig& c) { c.mode = tvr::Mode(5); c.out_w = 0; }, r::kErrMode},
+  };
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  for (uint32_t lanes : {4u, 1u}) {
+    for (const BadCase& bc : cases) {
+      tvr::FrameConfig cfg = small_config(vol, lanes);
+      bc.edit(cfg);
+      INFO("P = " << lanes << ", " << bc.what);
+      REQUIRE_FALSE(cfg.validate().empty());
+      CHECK(tvr::config_error_code(cfg) == bc.code);
+      tvr_tb::SimOptions opt;
+      opt.scan_first = false;  // the START itself must fail
+      const tvr_tb::SimResult res = tvr_tb::sim_frame(cfg, vol, opt);
+      CHECK(res.failure == "");
+      CHECK(res.error_code == bc.code);
+      CHECK((res.status & r::kStatusDone) != 0);
+      CHECK((res.status & r::kStatusError) != 0);
+      CHECK((res.status & r::kStatusBusy) == 0);
+      CHECK(res.counters.cycles <= 4);
+      CHECK(res.counters.pixels == 0);
+      CHECK(res.mem_requests == 0);
+    }
+  }
+}
+
+TEST_CASE("top: a raw AXES value of 3 is error 6, and the next good frame renders", "[rtl]") {
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  const tvr::FrameConfig cfg = small_config(vol, 4);
+  tvr_tb::SimOptions opt;
+  opt.extra_writes = {{tvr::reg::kAxes, 3}};
+  tvr_tb::SimResult res = tvr_tb::sim_frame(cfg, vol, opt);
+  CHECK(res.failure == "");
+  CHECK(res.error_code == tvr::reg::kErrAxes);
+  CHECK(res.counters.pixels == 0);
+  opt.extra_writes.clear();
+  res = tvr_tb::sim_frame(cfg, vol, opt);
+  CHECK(res.failure == "");
+  CHECK(res.error_code == 0);
+  CHECK(tvr_tb::count_differences(res.image, tvr::render_frame(cfg, vol, 1).image) == 0);
+}
+
+TEST_CASE("top: a leaping render without bricks scans first by itself", "[rtl]") {
+  const tvr::Volume vol = tvr::make_phantom("shepp-logan:16");
+  tvr::FrameConfig cfg = small_config(vol, 4);
+  cfg.mode = tvr::Mode::Mip;
+  REQUIRE(cfg.leap);
+  tvr_tb::SimOptions host_scan, core_scan;
+  core_scan.scan_first = false;
+  const tvr_tb::SimResult a = tvr_tb::sim_frame(cfg, vol, host_scan);
+  const tvr_tb::SimResult b = tvr_tb::sim_frame(cfg, vol, core_scan);
+  REQUIRE(a.failure == "");
+  REQUIRE(b.failure == "");
+  CHECK(a.scan_cycles > 0);
+  CHECK(b.scan_cycles == 0);
+  // The core's own scan is inside the frame: more cycles, the same image.
+  CHECK(b.counters.cycles > a.counters.cycles);
+  const tvr::Image ref = tvr::render_frame(cfg, vol, 1).image;
+  CHECK(tvr_tb::count_differences(a.image, ref) == 0);
+  CHECK(tvr_tb::count_differences(b.image, ref) == 0);
+}

@@ -1,0 +1,227 @@
+// Whole frames through rtl/board/tvr_board_core.sv over the modelled UART: the host side of
+// the byte protocol (the same as scripts/tvr_host.py) programs the registers from
+// tvr::register_writes(), loads the volume in the flat bank order (word * P + bank), starts
+// the frame and reads the pixels back; they must equal the reference image, rgba and depth.
+// The model's build: P = 4, MaxBp 64x64, 2048 words per bank, 4 clocks per UART bit.
+#include <catch2/catch.hpp>
+
+#include <deque>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "Vboard_core.h"
+#include "tvr/addr_unit.h"
+#include "tvr/regmap.h"
+#include "tvr/renderer.h"
+#include "tvr/slice.h"
+#include "tvr/view.h"
+
+namespace {
+
+constexpr int kClksPerBit = 4;  // units_board.cmake: -GClksPerBit=4
+constexpr uint32_t kLanes = 4;
+constexpr uint32_t kWordsPerBank = 2048;
+constexpr uint8_t kStatusOk = 0xA0;
+
+// The board model with a UART on each side: bytes in are serialised 8N1 onto uart_rx_i,
+// uart_tx_o is sampled at the middle of each bit.
+class UartBoard {
+ public:
+  UartBoard() : ctx_(new VerilatedContext), m_(new Vboard_core(ctx_.get())) {
+    m_->uart_rx_i = 1;
+    m_->rst_ni = 0;
+    for (int i = 0; i < 4; ++i) tick();
+    m_->rst_ni = 1;
+    tick();
+  }
+  ~UartBoard() { m_->final(); }
+
+  void send(std::initializer_list<uint8_t> bytes) { for (uint8_t b : bytes) tx_.push_back(b); }
+  void send32(uint32_t v) { for (int i = 0; i < 4; ++i) tx_.push_back(uint8_t(v >> (8 * i))); }
+  void send16(uint32_t v) { for (int i = 0; i < 2; ++i) tx_.push_back(uint8_t(v >> (8 * i))); }
+
+  // Runs until n bytes have been received (or the cycle budget is spent); returns them.
+  std::vector<uint8_t> receive(size_t n, uint64_t budget) {
+    const uint64_t end = cycles_ + budget;
+    while (rx_.size() < n && cycles_ < end) tick();
+    std::vector<uint8_t> out;
+    while (!rx_.empty() && out.size() < n) {
+      out.push_back(rx_.front());
+      rx_.pop_front();
+    }
+    return out;
+  }
+  // Runs until every queued byte has left the host.
+  void drain(uint64_t budget) {
+    const uint64_t end = cycles_ + budget;
+    while ((!tx_.empty() || tx_phase_ != 0) && cycles_ < end) tick();
+  }
+  uint64_t cycles() const { return cycles_; }
+  bool irq() const { return m_->irq_o; }
+
+ private:
+  void tick() {
+    // host -> board line: 10 bits per byte, kClksPerBit cycles each
+    if (tx_phase_ == 0 && !tx_.empty()) {
+      tx_frame_ = (uint32_t(tx_.front()) << 1) | (1u << 9);
+      tx_.pop_front();
+      tx_phase_ = 10 * kClksPerBit;
+    }
+    if (tx_phase_ > 0) {
+      const int bit = 9 - (tx_phase_ - 1) / kClksPerBit;
+      m_->uart_rx_i = (tx_frame_ >> bit) & 1;
+      --tx_phase_;
+    } else {
+      m_->uart_rx_i = 1;
+    }
+    m_->clk_i = 0;
+    m_->eval();
+    // board -> host line
+    const int line = m_->uart_tx_o;
+    if (rx_phase_ == 0) {
+      if (!line) { rx_phase_ = 1; rx_byte_ = 0; }
+    } else {
+      ++rx_phase_;
+      const int pos = rx_phase_ - kClksPerBit / 2;  // cycles past the middle of the start bit
+      if (pos > 0 && pos % kClksPerBit == 0) {
+        const int bit = pos / kClksPerBit;  // 1..8 data, 9 stop
+        if (bit <= 8) rx_byte_ |= uint8_t(line << (bit - 1));
+        else { rx_.push_back(rx_byte_); rx_phase_ = 0; REQUIRE(line == 1); }
+      }
+    }
+    m_->clk_i = 1;
+    m_->eval();
+    ++cycles_;
+  }
+
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Vboard_core> m_;
+  std::deque<uint8_t> tx_, rx_;
+  uint32_t tx_frame_ = 0;
+  int tx_phase_ = 0, rx_phase_ = 0;
+  uint8_t rx_byte_ = 0;
+  uint64_t cycles_ = 0;
+};
+
+constexpr uint64_t kByteCycles = 10 * kClksPerBit;
+
+void write_reg(UartBoard& b, uint32_t addr, uint32_t data) {
+  b.send({0x57});
+  b.send16(addr);
+  b.send32(data);
+}
+
+uint32_t read_reg(UartBoard& b, uint32_t addr) {
+  b.send({0x52});
+  b.send16(addr);
+  const auto r = b.receive(5, 20 * kByteCycles);
+  REQUIRE(r.size() == 5);
+  REQUIRE(r[0] == kStatusOk);
+  return uint32_t(r[1]) | uint32_t(r[2]) << 8 | uint32_t(r[3]) << 16 | uint32_t(r[4]) << 24;
+}
+
+// Registers (streamed; one status byte back per write), volume, START, pixels back.
+tvr::Image run_frame_over_uart(UartBoard& b, const tvr::FrameConfig& cfg, const tvr::Volume& vol) {
+  const auto writes = tvr::register_writes(cfg);
+  for (const auto& w : writes) write_reg(b, w.addr, w.data);
+  const auto acks = b.receive(writes.size(), (writes.size() * 8 + 20) * kByteCycles);
+  REQUIRE(acks.size() == writes.size());
+  for (uint8_t a : acks) REQUIRE(int(a) == kStatusOk);
+
+  const tvr::AddrUnit au(cfg);
+  const tvr::BankImage img = au.memory_image(vol);
+  REQUIRE(au.bank_words() <= kWordsPerBank);
+  std::vector<uint8_t> flat(size_t(au.bank_words()) * kLanes);
+  for (uint32_t p = 0; p < kLanes; ++p)
+    for (uint32_t w = 0; w < au.bank_words(); ++w) flat[size_t(w) * kLanes + p] = img[p][w];
+  b.send({0x56});
+  b.send32(0);
+  b.send32(uint32_t(flat.size()));
+  for (uint8_t v : flat) b.send({v});
+  const auto vack = b.receive(1, (flat.size() + 30) * kByteCycles);
+  REQUIRE(vack.size() == 1);
+  REQUIRE(int(vack[0]) == kStatusOk);
+
+  write_reg(b, tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+  REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
+
+  const uint32_t n = cfg.out_w * cfg.out_h;
+  b.send({0x50});
+  b.send32(n);
+  const auto px = b.receive(size_t(n) * 6 + 1, (uint64_t(n) * 6 + 40) * kByteCycles + 2000000);
+  REQUIRE(px.size() == size_t(n) * 6 + 1);
+  REQUIRE(int(px.back()) == kStatusOk);  // tuser on exactly the first pixel, nothing lost
+
+  tvr::Image out;
+  out.w = int(cfg.out_w);
+  out.h = int(cfg.out_h);
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint8_t* p = &px[size_t(i) * 6];
+    out.rgba.push_back(uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24);
+    out.depth.push_back(uint16_t(p[4] | p[5] << 8));
+  }
+  const uint32_t status = read_reg(b, tvr::reg::kStatus);
+  CHECK((status & tvr::reg::kStatusDone) != 0);
+  CHECK((status & tvr::reg::kStatusError) == 0);
+  CHECK(read_reg(b, tvr::reg::kCntPixels) == n);
+  return out;
+}
+
+void require_same(const tvr::Image& rtl, const tvr::Image& ref) {
+  REQUIRE(rtl.w == ref.w);
+  REQUIRE(rtl.h == ref.h);
+  for (size_t i = 0; i < ref.rgba.size(); ++i) {
+    INFO("pixel (" << i % ref.w << ", " << i / ref.w << ") rgba rtl " << std::hex << rtl.rgba[i]
+                    << " ref " << ref.rgba[i]);
+    REQUIRE(rtl.rgba[i] == ref.rgba[i]);
+    REQUIRE(rtl.depth[i] == ref.depth[i]);
+  }
+}
+
+tvr::FrameConfig render_config(const tvr::Volume& vol, tvr::Mode mode, bool shade) {
+  tvr::View view;
+  tvr::view_from_angles(30, 20, view);
+  view.viewport_w = view.viewport_h = 20;
+  tvr::RenderOptions opt;
+  opt.lanes = kLanes;
+  opt.mode = mode;
+  opt.shade = shade;
+  return tvr::make_frame_config(vol, view, opt);
+}
+
+}  // namespace
+
+TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
+  UartBoard b;
+  b.send({0x49});
+  REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
+  CHECK(read_reg(b, tvr::reg::kId) == tvr::reg::kIdValue);
+  b.send({0x13});
+  REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{0xEE});
+  write_reg(b, tvr::reg::kThreshold, 77);
+  REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
+  CHECK(read_reg(b, tvr::reg::kThreshold) == 77);
+}
+
+TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference", "[rtl]") {
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  UartBoard b;
+  struct Case { const char* what; tvr::FrameConfig cfg; };
+  std::vector<Case> cases = {
+      {"firsthit, Phong", render_config(vol, tvr::Mode::FirstHit, true)},
+      {"mip", render_config(vol, tvr::Mode::Mip, false)},
+  };
+  tvr::SliceOptions so;
+  so.viewport_w = so.viewport_h = 16;
+  so.axes = std::array<double, 6>{1, 0.3, 0.2, -0.2, 1, 0.4};
+  so.trilinear = true;
+  cases.push_back({"oblique slice, trilinear", tvr::make_slice_config(vol, so, kLanes)});
+  for (const Case& c : cases) {
+    INFO(c.what);
+    const tvr::Image ref = c.cfg.op == tvr::Op::Slice ? tvr::slice_image(c.cfg, vol)
+                                                      : tvr::render_frame(c.cfg, vol, 1).image;
+    const tvr::Image rtl = run_frame_over_uart(b, c.cfg, vol);
+    require_same(rtl, ref);
+  }
+}
