@@ -46,7 +46,7 @@ module tvr_addr_unit #(
   localparam int unsigned LanesLog2 = $clog2(Lanes);
   localparam int unsigned CreditW   = $clog2(MaxOutstanding + 1);
   localparam int unsigned MetaDepth = MaxOutstanding + 2;
-  localparam int unsigned BeatW     = $bits(tvr_pkg::ray_beat_t);
+  localparam int unsigned BeatW     = tvr_pkg::RayBeatW;
   localparam int unsigned MetaW     = BeatW + 2 * Lanes + BankW;
   localparam logic [CreditW-1:0] MaxCredit = CreditW'(MaxOutstanding);
 

@@ -36,29 +36,17 @@ module tvr_compositor #(
 );
   localparam int unsigned IdxW = (Lanes > 1) ? $clog2(Lanes) : 1;
 
-  // One lane's state.
-  typedef struct packed {
-    logic        done, seen, hit;
-    logic [7:0]  value, max, min;
-    logic [15:0] sum;
-    logic [8:0]  count;
-    logic [16:0] acc_a, acc_r, acc_g, acc_b;
-    logic [8:0]  depth;
-    logic [8:0]  hit_a, hit_b, hit_k;
-  } lane_t;
-
-  function automatic lane_t lane_reset();
-    lane_t z;
-    z = '0;
-    z.min = 8'd255;
-    lane_reset = z;
-  endfunction
+  // One lane's state, LaneW bits, fields MSB first: done, seen, hit, value[8], max[8], min[8],
+  // sum[16], count[9], acc_a/r/g/b[17 each], depth[9], hit_a/b/k[9 each].
+  localparam int unsigned LaneW = 156;
+  // The state at bundle start: all zero but min = 255.
+  localparam logic [LaneW-1:0] LaneReset = {3'b000, 8'd0, 8'd0, 8'd255, 16'd0, 9'd0, 68'd0,
+                                             9'd0, 27'd0};
 
   function automatic logic [8:0] q8(input logic [7:0] x);
     q8 = {1'b0, x} + {8'd0, x[7]};
   endfunction
 
-  localparam int unsigned LaneW = $bits(lane_t);
   logic [Lanes*LaneW-1:0] lane_q, lane_d;
   logic [Lanes*32-1:0]    tf_e;        // each lane's TF entry at its voxel
   logic [BundleW-1:0]     bundle_q;
@@ -84,89 +72,119 @@ module tvr_compositor #(
   end
 
   // ---------------------------------------------------------------- lane update
-  always_comb begin
-    for (int unsigned l = 0; l < Lanes; l++) begin
-      lane_t st;
-      logic [7:0]  v;
-      logic [31:0] e;
-      logic [7:0]  alpha;
-      logic [16:0] t;
-      logic [16:0] w, cr, cg, cb;
-      logic [16:0] acc_a_next;
-      logic        set_pos;
-      st = lane_q[l*LaneW +: LaneW];
-      v  = in_voxels_i[l*8 +: 8];
-      e  = tf_e[l*32 +: 32];
+  for (genvar l = 0; l < Lanes; l++) begin : g_lane
+    logic c_done;
+    logic c_seen;
+    logic c_hit;
+    logic [7:0] c_value;
+    logic [7:0] c_max;
+    logic [7:0] c_min;
+    logic [15:0] c_sum;
+    logic [8:0] c_count;
+    logic [16:0] c_acc_a;
+    logic [16:0] c_acc_r;
+    logic [16:0] c_acc_g;
+    logic [16:0] c_acc_b;
+    logic [8:0] c_depth;
+    logic [8:0] c_hit_a;
+    logic [8:0] c_hit_b;
+    logic [8:0] c_hit_k;
+    logic n_done;
+    logic n_seen;
+    logic n_hit;
+    logic [7:0] n_value;
+    logic [7:0] n_max;
+    logic [7:0] n_min;
+    logic [15:0] n_sum;
+    logic [8:0] n_count;
+    logic [16:0] n_acc_a;
+    logic [16:0] n_acc_r;
+    logic [16:0] n_acc_g;
+    logic [16:0] n_acc_b;
+    logic [8:0] n_depth;
+    logic [8:0] n_hit_a;
+    logic [8:0] n_hit_b;
+    logic [8:0] n_hit_k;
+    logic [7:0]  v, alpha;
+    logic [31:0] e;
+    logic [16:0] t, w, cr, cg, cb, acc_a_next;
+    logic        set_pos;
+    assign {c_done, c_seen, c_hit, c_value, c_max, c_min, c_sum, c_count, c_acc_a, c_acc_r, c_acc_g, c_acc_b, c_depth, c_hit_a, c_hit_b, c_hit_k} = lane_q[l*LaneW +: LaneW];
+    assign v     = in_voxels_i[l*8 +: 8];
+    assign e     = tf_e[l*32 +: 32];
+    assign alpha = e[31:24];
+    assign t     = 17'h10000 - c_acc_a;
+    // products <= 2^24: T, w <= 2^16 and q <= 2^8
+    assign w  = 17'(({8'd0, t} * {16'd0, q8(alpha)}) >> 8);
+    assign cr = 17'(({8'd0, w} * {16'd0, q8(e[7:0])}) >> 8);
+    assign cg = 17'(({8'd0, w} * {16'd0, q8(e[15:8])}) >> 8);
+    assign cb = 17'(({8'd0, w} * {16'd0, q8(e[23:16])}) >> 8);
+    assign acc_a_next = c_acc_a + w;
+
+    always_comb begin
+      {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k} = {c_done, c_seen, c_hit, c_value, c_max, c_min, c_sum, c_count, c_acc_a, c_acc_r, c_acc_g, c_acc_b, c_depth, c_hit_a, c_hit_b, c_hit_k};
       set_pos = 1'b0;
-      alpha = e[31:24];
-      t  = 17'h10000 - st.acc_a;
-      // products <= 2^24: T, w <= 2^16 and q <= 2^8
-      w  = 17'(({8'd0, t} * {16'd0, q8(alpha)}) >> 8);
-      cr = 17'(({8'd0, w} * {16'd0, q8(e[7:0])}) >> 8);
-      cg = 17'(({8'd0, w} * {16'd0, q8(e[15:8])}) >> 8);
-      cb = 17'(({8'd0, w} * {16'd0, q8(e[23:16])}) >> 8);
-      acc_a_next = st.acc_a + w;
-      if (in_fire && is_sample && in_mask_i[l] && !st.done) begin
+      if (in_fire && is_sample && in_mask_i[l] && !c_done) begin
         unique case (cfg_i.mode)
           tvr_pkg::ModeFirstHit: if (v >= cfg_i.threshold) begin
-            st.value = v;
-            st.done  = 1'b1;
+            n_value = v;
+            n_done  = 1'b1;
             set_pos  = 1'b1;
           end
           tvr_pkg::ModeAverage: begin
-            st.sum   = st.sum + {8'd0, v};
-            st.count = st.count + 9'd1;
+            n_sum   = c_sum + {8'd0, v};
+            n_count = c_count + 9'd1;
           end
-          tvr_pkg::ModeMip: if (v > st.max) begin
-            st.max  = v;
+          tvr_pkg::ModeMip: if (v > c_max) begin
+            n_max  = v;
             set_pos = 1'b1;
           end
           tvr_pkg::ModeMinIp: begin
-            st.seen = 1'b1;
-            if (v < st.min) begin
-              st.min  = v;
+            n_seen = 1'b1;
+            if (v < c_min) begin
+              n_min  = v;
               set_pos = 1'b1;
             end
           end
           tvr_pkg::ModeComposite: begin
-            set_pos  = (alpha != 8'd0) && !st.hit;
-            st.acc_r = st.acc_r + cr;
-            st.acc_g = st.acc_g + cg;
-            st.acc_b = st.acc_b + cb;
-            st.acc_a = acc_a_next;
-            if (acc_a_next >= cfg_i.opacity_limit) st.done = 1'b1;
+            set_pos  = (alpha != 8'd0) && !c_hit;
+            n_acc_r = c_acc_r + cr;
+            n_acc_g = c_acc_g + cg;
+            n_acc_b = c_acc_b + cb;
+            n_acc_a = acc_a_next;
+            if (acc_a_next >= cfg_i.opacity_limit) n_done = 1'b1;
           end
           default: ;
         endcase
         if (set_pos) begin
-          st.hit   = 1'b1;
-          st.depth = in_beat_i.s;
-          st.hit_a = 9'(in_beat_i.a + $signed(11'(l)));
-          st.hit_b = in_beat_i.b;
-          st.hit_k = in_beat_i.k;
+          n_hit   = 1'b1;
+          n_depth = in_beat_i.s;
+          n_hit_a = 9'(in_beat_i.a + $signed(11'(l)));
+          n_hit_b = in_beat_i.b;
+          n_hit_k = in_beat_i.k;
         end
-      end else if (in_fire && is_leap && in_mask_i[l] && !st.done) begin
-        if (cfg_i.mode == tvr_pkg::ModeAverage) st.count = st.count + in_beat_i.n;
-        if (cfg_i.mode == tvr_pkg::ModeMinIp)   st.seen  = 1'b1;
+      end else if (in_fire && is_leap && in_mask_i[l] && !c_done) begin
+        if (cfg_i.mode == tvr_pkg::ModeAverage) n_count = c_count + in_beat_i.n;
+        if (cfg_i.mode == tvr_pkg::ModeMinIp)   n_seen  = 1'b1;
       end
-      if (in_fire && is_end) st = lane_reset();
-      lane_d[l*LaneW +: LaneW] = st;
-      st = lane_q[l*LaneW +: LaneW];
-      fb_done_o[l]        = st.done;
-      fb_max_o[l*8 +: 8]  = st.max;
-      fb_min_o[l*8 +: 8]  = st.min;
+      if (in_fire && is_end)
+        {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k} = LaneReset;
     end
+    assign lane_d[l*LaneW +: LaneW] = {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k};
+    assign fb_done_o[l]       = c_done;
+    assign fb_max_o[l*8 +: 8] = c_max;
+    assign fb_min_o[l*8 +: 8] = c_min;
   end
   assign fb_bundle_o = bundle_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       bundle_q <= '0;
-      lane_q   <= {Lanes{lane_reset()}};
+      lane_q   <= {Lanes{LaneReset}};
     end else begin
       if (frame_start_i) bundle_q <= '0;
       else if (in_fire && is_end) bundle_q <= bundle_q + 1'b1;
-      lane_q <= frame_start_i ? {Lanes{lane_reset()}} : lane_d;
+      lane_q <= frame_start_i ? {Lanes{LaneReset}} : lane_d;
     end
   end
 
@@ -217,33 +235,48 @@ module tvr_compositor #(
     to8 = 8'(m >> 16);
   endfunction
 
-  lane_t st;
-  assign st = bank_q[32'(idx_q)*LaneW +: LaneW];
+  logic o_done;
+  logic o_seen;
+  logic o_hit;
+  logic [7:0] o_value;
+  logic [7:0] o_max;
+  logic [7:0] o_min;
+  logic [15:0] o_sum;
+  logic [8:0] o_count;
+  logic [16:0] o_acc_a;
+  logic [16:0] o_acc_r;
+  logic [16:0] o_acc_g;
+  logic [16:0] o_acc_b;
+  logic [8:0] o_depth;
+  logic [8:0] o_hit_a;
+  logic [8:0] o_hit_b;
+  logic [8:0] o_hit_k;
+  assign {o_done, o_seen, o_hit, o_value, o_max, o_min, o_sum, o_count, o_acc_a, o_acc_r, o_acc_g, o_acc_b, o_depth, o_hit_a, o_hit_b, o_hit_k} = bank_q[32'(idx_q)*LaneW +: LaneW];
   always_comb begin
     logic [7:0]  gray;
     logic [24:0] num;
     logic [15:0] mean88;
     logic [15:0] mean_round;
-    num = {1'b0, st.sum, 8'd0} + {17'd0, st.count[8:1]};
-    mean88 = (st.count == 9'd0) ? 16'd0 : 16'(num / {16'd0, st.count});
+    num = {1'b0, o_sum, 8'd0} + {17'd0, o_count[8:1]};
+    mean88 = (o_count == 9'd0) ? 16'd0 : 16'(num / {16'd0, o_count});
     mean_round = mean88 + 16'd128;   // mean88 <= 65280: no overflow, below 255.5
     unique case (cfg_i.mode)
-      tvr_pkg::ModeFirstHit: gray = st.value;
+      tvr_pkg::ModeFirstHit: gray = o_value;
       tvr_pkg::ModeAverage:  gray = 8'(mean_round >> 8);
-      tvr_pkg::ModeMip:      gray = st.max;
-      tvr_pkg::ModeMinIp:    gray = st.seen ? st.min : 8'd0;
+      tvr_pkg::ModeMip:      gray = o_max;
+      tvr_pkg::ModeMinIp:    gray = o_seen ? o_min : 8'd0;
       default:               gray = 8'd0;
     endcase
     if (cfg_i.mode == tvr_pkg::ModeComposite)
-      bp_pixel_o.rgba = {to8(st.acc_a), to8(st.acc_b), to8(st.acc_g), to8(st.acc_r)};
+      bp_pixel_o.rgba = {to8(o_acc_a), to8(o_acc_b), to8(o_acc_g), to8(o_acc_r)};
     else
       bp_pixel_o.rgba = {8'd255, gray, gray, gray};
-    bp_pixel_o.depth = (st.hit && cfg_i.mode != tvr_pkg::ModeAverage) ? {7'd0, st.depth} : 16'hFFFF;
-    bp_pixel_o.hit_a = st.hit_a;
-    bp_pixel_o.hit_b = st.hit_b;
-    bp_pixel_o.hit_k = st.hit_k;
+    bp_pixel_o.depth = (o_hit && cfg_i.mode != tvr_pkg::ModeAverage) ? {7'd0, o_depth} : 16'hFFFF;
+    bp_pixel_o.hit_a = o_hit_a;
+    bp_pixel_o.hit_b = o_hit_b;
+    bp_pixel_o.hit_k = o_hit_k;
   end
 
   logic unused;
-  assign unused = ^{cfg_i, lut_wr_i, st.done};
+  assign unused = ^{cfg_i, lut_wr_i, o_done};
 endmodule

@@ -10,12 +10,13 @@
 //   - LUT_DATA drives lut_wr_o for one cycle with the LUT_ADDR table/index, then index + 1.
 //   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
 //   - Counters clear at START and count while frame_i is high.
-//   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1.
+//   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1, 31:28 MaxDimLog2.
 module tvr_csr #(
   parameter int unsigned Lanes     = 4,
   parameter int unsigned BrickLog2 = 3,
   parameter int unsigned MaxBpW    = 512,
-  parameter int unsigned MaxBpH    = 512
+  parameter int unsigned MaxBpH    = 512,
+  parameter int unsigned MaxDimLog2 = 8     // dims above 2^MaxDimLog2: error 1
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -430,7 +431,11 @@ module tvr_csr #(
 
   logic bad_volume, bad_viewport, bad_bp_size, bad_bp_origin, bad_smooth_k, bad_surface;
   logic bad_vectors, bad_k;
-  assign bad_volume   = cfg_o.stride_y != sy_expect || {1'b0, cfg_o.stride_z} != sz_expect;
+  logic [8:0] nz;
+  assign nz = {1'b0, cfg_o.nz_m1} + 9'd1;
+  assign bad_volume   = cfg_o.stride_y != sy_expect || {1'b0, cfg_o.stride_z} != sz_expect ||
+                        32'(nx) > (32'd1 << MaxDimLog2) || 32'(ny) > (32'd1 << MaxDimLog2) ||
+                        32'(nz) > (32'd1 << MaxDimLog2);
   assign bad_viewport = cfg_o.out_w == 16'd0 || cfg_o.out_h == 16'd0 ||
                         cfg_o.out_w > 16'd1024 || cfg_o.out_h > 16'd1024;
   assign bad_bp_size  = cfg_o.bp_w == 16'd0 || cfg_o.bp_h == 16'd0 ||
@@ -507,7 +512,7 @@ module tvr_csr #(
     end else if (s_axil_araddr == tvr_pkg::RegId) begin
       rd_value = tvr_pkg::IdValue;
     end else if (s_axil_araddr == tvr_pkg::RegParams) begin
-      rd_value = {4'd0, 10'(MaxBpH - 1), 10'(MaxBpW - 1), 4'(BrickLog2), 4'(Lanes)};
+      rd_value = {4'(MaxDimLog2), 10'(MaxBpH - 1), 10'(MaxBpW - 1), 4'(BrickLog2), 4'(Lanes)};
     end else if (s_axil_araddr == tvr_pkg::RegCtrl) begin
       rd_value = 32'd0;
     end else if (s_axil_araddr[11:8] == 4'd0 && reg_mask(s_axil_araddr[7:2]) != 32'd0) begin

@@ -64,7 +64,7 @@ module tvr_leap_traverser #(
 );
   localparam int unsigned LB = BrickLog2;
   localparam int unsigned BmDepth = 1 << BmAddrW;
-  localparam int unsigned OutW = $bits(tvr_pkg::ray_beat_t) + 2 * Lanes;
+  localparam int unsigned OutW = tvr_pkg::RayBeatW + 2 * Lanes;
 
   // ---------------------------------------------------------------- tables
   logic [9:0]  tpl_a_q [256];
@@ -155,7 +155,6 @@ module tvr_leap_traverser #(
   logic [8:0]         s_q, s_end_q, s_in_a_q, s_in_b_q, run_end_q, s_next_q;
   logic [BundleW-1:0] bundle_q;
   logic [BmAddrW-1:0] bm_hi_addr_q;
-  logic [Lanes-1:0]   hi_sel_q;      // lane l lies in the upper of the two a-bricks
   logic               empty_lo_q;
   logic [15:0]        bm_rdata_q;
 
@@ -269,32 +268,27 @@ module tvr_leap_traverser #(
   assign pc_hi = pc_q[{1'b0, bmax} + 9'd1];
   assign pc_lo = pc_q[{1'b0, bmin}];
 
-  function automatic logic brick_empty(input logic hi, input logic [2:0] mode,
-      input logic [7:0] mn, input logic [7:0] mx, input logic [7:0] thr,
-      input logic pc_equal, input logic [Lanes-1:0] hi_sel, input logic match,
-      input logic [Lanes*8-1:0] run_max, input logic [Lanes*8-1:0] run_min);
-    logic e;
-    e = 1'b1;
-    unique case (mode)
-      tvr_pkg::ModeFirstHit:  e = mx < thr;
-      tvr_pkg::ModeAverage:   e = mx == 8'd0;
-      tvr_pkg::ModeComposite: e = pc_equal;
-      tvr_pkg::ModeMip: begin
-        for (int unsigned l = 0; l < Lanes; l++)
-          if (hi_sel[l] == hi && mx > (match ? run_max[l*8 +: 8] : 8'd0)) e = 1'b0;
-      end
-      tvr_pkg::ModeMinIp: begin
-        for (int unsigned l = 0; l < Lanes; l++)
-          if (hi_sel[l] == hi && mn < (match ? run_min[l*8 +: 8] : 8'd255)) e = 1'b0;
-      end
-      default: e = 1'b0;
-    endcase
-    brick_empty = e;
-  endfunction
+  // MIP / MinIP: a lane that could still change in this brick. Every lane is checked against
+  // both bricks, since a lane may move from one to the other during the leap.
+  logic [Lanes-1:0] lane_blocks;
+  for (genvar l = 0; l < Lanes; l++) begin : g_lane_empty
+    logic [7:0] run_max, run_min;
+    assign run_max = fb_match ? fb_max_i[l*8 +: 8] : 8'd0;
+    assign run_min = fb_match ? fb_min_i[l*8 +: 8] : 8'd255;
+    assign lane_blocks[l] = (cfg_i.mode == tvr_pkg::ModeMip) ? (bmax > run_max) : (bmin < run_min);
+  end
 
   logic brick_is_empty;
-  assign brick_is_empty = brick_empty(state_q == StBrickHi, cfg_i.mode, bmin, bmax,
-      cfg_i.threshold, pc_hi == pc_lo, hi_sel_q, fb_match, fb_max_i, fb_min_i);
+  always_comb begin
+    unique case (cfg_i.mode)
+      tvr_pkg::ModeFirstHit:  brick_is_empty = bmax < cfg_i.threshold;
+      tvr_pkg::ModeAverage:   brick_is_empty = bmax == 8'd0;
+      tvr_pkg::ModeMip,
+      tvr_pkg::ModeMinIp:     brick_is_empty = !(|lane_blocks);
+      tvr_pkg::ModeComposite: brick_is_empty = pc_hi == pc_lo;
+      default:                brick_is_empty = 1'b0;
+    endcase
+  end
 
   // ---------------------------------------------------------------- beat output
   logic               dec_valid, dec_ready;
@@ -361,7 +355,6 @@ module tvr_leap_traverser #(
       run_end_q    <= '0;
       s_next_q     <= '0;
       bm_hi_addr_q <= '0;
-      hi_sel_q     <= '0;
       empty_lo_q   <= 1'b0;
     end else begin
       if (prep_i) bundle_q <= '0;
@@ -399,8 +392,6 @@ module tvr_leap_traverser #(
         StCheck: begin
           s_next_q     <= s_next;
           bm_hi_addr_q <= brick_addr(br_a_hi, br_b, br_k, cfg_i.k_axis, nbx, nby);
-          for (int unsigned l = 0; l < Lanes; l++)
-            hi_sel_q[l] <= BrickW'((a_lo + $signed(14'(l))) >>> LB) != br_a_lo;
           state_q <= StBrickLo;
         end
         StBrickLo: begin

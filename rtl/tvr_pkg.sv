@@ -153,5 +153,6 @@ package tvr_pkg;
     logic [8:0]         b, k;   // scan: y, z
     logic [8:0]         n;      // LEAP: steps
   } ray_beat_t;
+  localparam int unsigned RayBeatW = 50;  // $bits(ray_beat_t), for tools without $bits of a type
 
 endpackage

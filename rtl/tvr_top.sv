@@ -14,7 +14,8 @@ module tvr_top #(
   parameter int unsigned MemAddrW       = 24,   // per-bank word address
   parameter int unsigned MaxBpW         = 512,
   parameter int unsigned MaxBpH         = 512,
-  parameter int unsigned MaxOutstanding = 16    // memory requests in flight per bank
+  parameter int unsigned MaxOutstanding = 16,   // memory requests in flight per bank
+  parameter int unsigned MaxDimLog2     = 8     // volume dims up to 2^MaxDimLog2 (brick map size)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -72,7 +73,8 @@ module tvr_top #(
     .Lanes    (Lanes),
     .BrickLog2(BrickLog2),
     .MaxBpW   (MaxBpW),
-    .MaxBpH   (MaxBpH)
+    .MaxBpH   (MaxBpH),
+    .MaxDimLog2(MaxDimLog2)
   ) u_csr (
     .clk_i,
     .rst_ni,
@@ -244,7 +246,8 @@ module tvr_top #(
     .Lanes         (Lanes),
     .BrickLog2     (BrickLog2),
     .MemAddrW      (MemAddrW),
-    .MaxOutstanding(MaxOutstanding)
+    .MaxOutstanding(MaxOutstanding),
+    .MaxDimLog2    (MaxDimLog2)
   ) u_raycaster (
     .clk_i,
     .rst_ni,

@@ -59,7 +59,7 @@ class SimRun {
     r.total_cycles = h_.cycle();
     r.mem_requests = mem_.requests();
     r.mem_max_in_flight = mem_.max_in_flight();
-    if (!mem_.error().empty()) fail(mem_.error());
+    if (!mem_.error().empty() && failure_.empty()) failure_ = mem_.error();
     r.image.w = int(cfg_.out_w);
     r.image.h = int(cfg_.out_h);
     const size_t n = size_t(cfg_.out_w) * cfg_.out_h;

@@ -55,7 +55,10 @@ struct RayResult {
   bool inside = false;         // met the volume
   bool hit = false;            // has a surface point (firsthit, composite, mip/minip sample)
   double depth = 0;            // steps from the base plane
-  glm::dvec3 hit_idx{0.0};     // surface point, index space
+  glm::dvec3 hit_idx{0.0};     // the operator's sample point, index space
+  bool surf = false;           // the continuous surface: trilinear crossing of surf_thr
+  double surf_depth = 0;
+  glm::dvec3 surf_idx{0.0};
   glm::dvec3 rgb{0.0};         // 0..255
   double alpha = 1.0;          // 0..1
 };
@@ -76,12 +79,14 @@ uint8_t to8(double x) { return uint8_t(std::clamp(std::lround(x), 0L, 255L)); }
 
 }  // namespace
 
-Image ideal_render(const Volume& vol, const View& view, const RenderOptions& options, IdealSampling sampling) {
-  if (vol.data.size() != vol.size() || vol.size() == 0) throw Error("ideal: volume " + vol.name + " has no data");
+namespace {
+
+// The ideal image at `ss` times the viewport's resolution (same window).
+Image render_rays(const Volume& vol, const View& view, const RenderOptions& options, IdealSampling sampling, int ss) {
   const FrameConfig cfg = make_frame_config(vol, view, options);  // axes, TF; checks the options
   const ViewBasis basis = view_basis(vol, view);
   const Sampler smp{vol, sampling};
-  const int W = view.viewport_w, H = view.viewport_h;
+  const int W = view.viewport_w * ss, H = view.viewport_h * ss;
   const int ka = int(cfg.k_axis), aa = (ka + 1) % 3, ba = (ka + 2) % 3;
   const int nk = vol.dims[size_t(ka)];
   const glm::dvec3 sp(vol.spacing[0], vol.spacing[1], vol.spacing[2]);
@@ -90,6 +95,16 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
   const double du = (win[1] - win[0]) / W, dv = (win[3] - win[2]) / H;
   const double thr = double(options.threshold), limit = std::min(1.0, options.opacity_limit);
 
+  // The surface the shading normals are taken from: where the trilinear interpolant first
+  // reaches the threshold (firsthit) or the lowest value the TF makes visible (composite).
+  double surf_thr = thr;
+  if (options.mode == Mode::Composite) {
+    surf_thr = 256;
+    for (int v = 255; v >= 0; --v)
+      if ((cfg.tf[size_t(v)] >> 24) > 0) surf_thr = v;
+  }
+  const Sampler lin{vol, IdealSampling::Trilinear};
+  const bool shading = options.shade && (options.mode == Mode::FirstHit || options.mode == Mode::Composite);
   std::vector<RayResult> rays(size_t(W) * H);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -99,10 +114,10 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
       double sum = 0, vmax = 0, vmin = 255;
       int count = 0;
       bool have_prev = false, done = false;
-      double prev_v = 0;
+      double prev_v = 0, prev_t = 0;
       glm::dvec3 prev_p(0.0), acc(0.0);
       double acc_a = 0;
-      for (int s = 0; s < nk && !done; ++s) {
+      for (int s = 0; s < nk && !(done && (res.surf || !shading)); ++s) {
         const int kk = cfg.k_dir ? nk - 1 - s : s;
         const glm::dvec3 p = qi + ((kk - qi[ka]) / dir[ka]) * dir;
         const bool in = p[aa] >= -0.5 && p[aa] < vol.dims[size_t(aa)] - 0.5 && p[ba] >= -0.5 && p[ba] < vol.dims[size_t(ba)] - 0.5;
@@ -111,8 +126,15 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
           continue;
         }
         res.inside = true;
-        const double v = smp.at(p);
-        switch (options.mode) {
+        const double v = smp.at(p), vt = sampling == IdealSampling::Trilinear ? v : lin.at(p);
+        if (!res.surf && vt >= surf_thr) {
+          const double f = have_prev && vt > prev_t ? std::clamp((surf_thr - prev_t) / (vt - prev_t), 0.0, 1.0) : 1.0;
+          res.surf = true;
+          res.surf_idx = have_prev ? prev_p + f * (p - prev_p) : p;
+          res.surf_depth = have_prev ? s - 1 + f : s;
+        }
+        switch (done ? Mode(255) : options.mode) {
+          default: break;
           case Mode::FirstHit:
             if (v >= thr) {
               // Trilinear: the iso-surface crossing between the previous sample and this one.
@@ -150,6 +172,7 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
         }
         have_prev = true;
         prev_v = v;
+        prev_t = vt;
         prev_p = p;
       }
       switch (options.mode) {
@@ -165,8 +188,7 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
     }
 
   // Shading: float normals and Phong, V = n, L towards the light (default the viewer).
-  const bool shade = options.shade && (options.mode == Mode::FirstHit || options.mode == Mode::Composite);
-  if (shade) {
+  if (shading) {
     const glm::dvec3 V = basis.n;
     const glm::dvec3 L = options.light_set ? glm::normalize(options.light) : V;
     std::vector<glm::dvec3> col(rays.size());
@@ -176,22 +198,24 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
         col[size_t(y) * W + x] = r.rgb;
         if (!r.hit) continue;
         glm::dvec3 nrm(0.0);
-        if (options.normals == NormalMethod::Gradient) {
-          nrm = -smp.gradient(r.hit_idx);
+        if (!r.surf) {
+          nrm = V;
+        } else if (options.normals == NormalMethod::Gradient) {
+          nrm = -smp.gradient(r.surf_idx);
         } else {
           // Five polygons of the neighbours' hit points (world), oriented towards the viewer.
           static const int kDx[4] = {1, 0, -1, 0}, kDy[4] = {0, -1, 0, 1};  // E, N (up), W, S
           glm::dvec3 d[4] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
           bool ok[4];
-          const glm::dvec3 hp = r.hit_idx * sp;
+          const glm::dvec3 hp = r.surf_idx * sp;
           for (int e = 0; e < 4; ++e) {
             const int xq = x + kDx[e], yq = y + kDy[e];
             ok[e] = false;
             if (xq < 0 || yq < 0 || xq >= W || yq >= H) continue;
             const RayResult& o = rays[size_t(yq) * W + xq];
-            if (!o.hit || std::abs(o.depth - r.depth) > options.max_jump) continue;
+            if (!o.surf || std::abs(o.surf_depth - r.surf_depth) > options.max_jump) continue;
             ok[e] = true;
-            d[e] = o.hit_idx * sp - hp;
+            d[e] = o.surf_idx * sp - hp;
           }
           for (int e = 0; e < 4; ++e)
             if (ok[e] && ok[(e + 1) % 4]) nrm += glm::cross(d[e], d[(e + 1) % 4]);
@@ -223,6 +247,33 @@ Image ideal_render(const Volume& vol, const View& view, const RenderOptions& opt
                            (options.mode == Mode::Mip && r.hit);
     if (has_depth && r.hit) img.depth[i] = uint16_t(std::lround(r.depth));
   }
+  return img;
+}
+
+}  // namespace
+
+Image ideal_render(const Volume& vol, const View& view, const RenderOptions& options, IdealSampling sampling) {
+  if (vol.data.size() != vol.size() || vol.size() == 0) throw Error("ideal: volume " + vol.name + " has no data");
+  // Each pixel is the mean of kSuper x kSuper rays over its area (a box-filtered image).
+  constexpr int kSuper = 3;
+  const Image hi = render_rays(vol, view, options, sampling, kSuper);
+  Image img;
+  img.w = view.viewport_w;
+  img.h = view.viewport_h;
+  img.rgba.assign(size_t(img.w) * img.h, 0);
+  img.depth.assign(size_t(img.w) * img.h, kNoDepth);
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x) {
+      double sum[4] = {0, 0, 0, 0};
+      for (int sy = 0; sy < kSuper; ++sy)
+        for (int sx = 0; sx < kSuper; ++sx) {
+          const uint32_t p = hi.rgba[size_t(y * kSuper + sy) * hi.w + size_t(x * kSuper + sx)];
+          for (int ch = 0; ch < 4; ++ch) sum[ch] += (p >> (8 * ch)) & 255;
+        }
+      const double n = kSuper * kSuper;
+      img.rgba[size_t(y) * img.w + x] = pack_rgba(to8(sum[0] / n), to8(sum[1] / n), to8(sum[2] / n), to8(sum[3] / n));
+      img.depth[size_t(y) * img.w + x] = hi.depth[size_t(y * kSuper + kSuper / 2) * hi.w + size_t(x * kSuper + kSuper / 2)];
+    }
   return img;
 }
 

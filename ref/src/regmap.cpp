@@ -99,9 +99,10 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
   return w;
 }
 
-uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max_bp_h) {
+uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max_bp_h, uint32_t max_dim) {
   const uint32_t sy = (c.dims[0] + c.lanes - 1) / c.lanes;
   if (c.stride_y != sy || c.stride_z != sy * c.dims[1]) return reg::kErrVolume;
+  if (c.dims[0] > max_dim || c.dims[1] > max_dim || c.dims[2] > max_dim) return reg::kErrVolume;
   if (c.mode > Mode::Composite) return reg::kErrMode;
   if (c.out_w < 1 || c.out_w > 1024 || c.out_h < 1 || c.out_h > 1024) return reg::kErrViewport;
   if (c.op == Op::Slice) return reg::kErrNone;

@@ -124,7 +124,7 @@ TEST_CASE("normalize: unit length and direction over all magnitudes", "[ref]") {
     worst_len = std::max(worst_len, std::abs(len / 16384.0 - 1.0));
     worst_angle = std::max(worst_angle, angle_deg(dbl(n), dbl(v)));
   }
-  INFO("worst |n|/2^14 - 1 = " << worst_len << ", worst angle " << worst_angle << " deg");
+  WARN("worst |n|/2^14 - 1 = " << worst_len << ", worst angle " << worst_angle << " deg");
   CHECK(worst_len < 0.003);
   CHECK(worst_angle < 0.1);
   // Exact cases.

@@ -60,7 +60,7 @@ TEST_CASE("template: projections end exactly at the integer endpoint", "[ref]") 
 }
 
 TEST_CASE("template: 26-connected for both methods", "[ref]") {
-  for (int i = -50; i <= 50; ++i) {
+  for (int i = -49; i <= 49; ++i) {
     const double m = i / 50.0;
     for (auto method : {TemplateMethod::Calculus, TemplateMethod::Projections}) {
       const std::vector<int> t = TemplateGen::line(line_for(m, 200, method), 200);

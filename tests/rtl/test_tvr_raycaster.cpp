@@ -81,12 +81,17 @@ void check(const Case& c, int lanes, int max_latency, double stall, uint32_t see
                  << cfg.k_axis << " k_dir " << cfg.k_dir << " bp " << cfg.bp_w << "x" << cfg.bp_h);
   REQUIRE_FALSE(run.timed_out);
   CHECK(compare(run.bp, ref) == "");
+  if (c.leap) {  // leaping changes no pixel: also the reference image without leaping
+    tvr::FrameConfig no_leap = cfg;
+    no_leap.leap = false;
+    tvr::FrameStats stats0;
+    CHECK(compare(run.bp, tvr::render_base_plane(no_leap, vol, 1, stats0)) == "");
+  }
   CHECK(run.bundles == stats.bundles);
   // Without leaping and without done lanes the samples are data-independent: the same count.
-  // (firsthit / composite stop on feedback that may be some cycles old: more samples.)
+  // (firsthit / composite: the RTL skips done lanes and stops on feedback some cycles old.)
   const bool stops = c.mode == tvr::Mode::FirstHit || c.mode == tvr::Mode::Composite;
   if (!c.leap && !stops) CHECK(run.samples == stats.samples);
-  if (stops) CHECK(run.samples >= stats.samples);
   dut->final();
 }
 

@@ -158,6 +158,7 @@ std::vector<tvr::BpPixel> run_rtl(const tvr::FrameConfig& cfg, const tvr::BasePl
   REQUIRE(out.size() == bp.px.size());
   // Nothing more comes out.
   dut->out_ready_i = 1;
+  dut->in_valid_i = 0;
   for (int i = 0; i < 50; ++i) {
     dut->eval();
     REQUIRE(!dut->out_valid_o);

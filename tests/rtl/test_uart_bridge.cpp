@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "Vboard_core.h"
+#ifdef TVR_BOARD_GATE
+#include "Vboard_gate.h"  // the Yosys netlist of the same build (scripts/gate_check.sh)
+#endif
 #include "tvr/addr_unit.h"
 #include "tvr/regmap.h"
 #include "tvr/renderer.h"
@@ -26,9 +29,10 @@ constexpr uint8_t kStatusOk = 0xA0;
 
 // The board model with a UART on each side: bytes in are serialised 8N1 onto uart_rx_i,
 // uart_tx_o is sampled at the middle of each bit.
+template <class Model>
 class UartBoard {
  public:
-  UartBoard() : ctx_(new VerilatedContext), m_(new Vboard_core(ctx_.get())) {
+  UartBoard() : ctx_(new VerilatedContext), m_(new Model(ctx_.get())) {
     m_->uart_rx_i = 1;
     m_->rst_ni = 0;
     for (int i = 0; i < 4; ++i) tick();
@@ -96,7 +100,7 @@ class UartBoard {
   }
 
   std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<Vboard_core> m_;
+  std::unique_ptr<Model> m_;
   std::deque<uint8_t> tx_, rx_;
   uint32_t tx_frame_ = 0;
   int tx_phase_ = 0, rx_phase_ = 0;
@@ -106,13 +110,15 @@ class UartBoard {
 
 constexpr uint64_t kByteCycles = 10 * kClksPerBit;
 
-void write_reg(UartBoard& b, uint32_t addr, uint32_t data) {
+template <class B>
+void write_reg(B& b, uint32_t addr, uint32_t data) {
   b.send({0x57});
   b.send16(addr);
   b.send32(data);
 }
 
-uint32_t read_reg(UartBoard& b, uint32_t addr) {
+template <class B>
+uint32_t read_reg(B& b, uint32_t addr) {
   b.send({0x52});
   b.send16(addr);
   const auto r = b.receive(5, 20 * kByteCycles);
@@ -122,7 +128,8 @@ uint32_t read_reg(UartBoard& b, uint32_t addr) {
 }
 
 // Registers (streamed; one status byte back per write), volume, START, pixels back.
-tvr::Image run_frame_over_uart(UartBoard& b, const tvr::FrameConfig& cfg, const tvr::Volume& vol) {
+template <class B>
+tvr::Image run_frame_over_uart(B& b, const tvr::FrameConfig& cfg, const tvr::Volume& vol) {
   const auto writes = tvr::register_writes(cfg);
   for (const auto& w : writes) write_reg(b, w.addr, w.data);
   const auto acks = b.receive(writes.size(), (writes.size() * 8 + 20) * kByteCycles);
@@ -190,10 +197,8 @@ tvr::FrameConfig render_config(const tvr::Volume& vol, tvr::Mode mode, bool shad
   return tvr::make_frame_config(vol, view, opt);
 }
 
-}  // namespace
-
 TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
-  UartBoard b;
+  UartBoard<Vboard_core> b;
   b.send({0x49});
   REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
   CHECK(read_reg(b, tvr::reg::kId) == tvr::reg::kIdValue);
@@ -204,10 +209,12 @@ TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
   CHECK(read_reg(b, tvr::reg::kThreshold) == 77);
 }
 
-TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference", "[rtl]") {
-  const tvr::Volume vol = tvr::make_phantom("sphere:16");
-  UartBoard b;
-  struct Case { const char* what; tvr::FrameConfig cfg; };
+struct Case {
+  const char* what;
+  tvr::FrameConfig cfg;
+};
+
+std::vector<Case> bridge_cases(const tvr::Volume& vol) {
   std::vector<Case> cases = {
       {"firsthit, Phong", render_config(vol, tvr::Mode::FirstHit, true)},
       {"mip", render_config(vol, tvr::Mode::Mip, false)},
@@ -217,7 +224,15 @@ TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference
   so.axes = std::array<double, 6>{1, 0.3, 0.2, -0.2, 1, 0.4};
   so.trilinear = true;
   cases.push_back({"oblique slice, trilinear", tvr::make_slice_config(vol, so, kLanes)});
-  for (const Case& c : cases) {
+  return cases;
+}
+
+}  // namespace
+
+TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference", "[rtl]") {
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  UartBoard<Vboard_core> b;
+  for (const Case& c : bridge_cases(vol)) {
     INFO(c.what);
     const tvr::Image ref = c.cfg.op == tvr::Op::Slice ? tvr::slice_image(c.cfg, vol)
                                                       : tvr::render_frame(c.cfg, vol, 1).image;
@@ -225,3 +240,20 @@ TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference
     require_same(rtl, ref);
   }
 }
+
+#ifdef TVR_BOARD_GATE
+TEST_CASE("gate: the Yosys netlist gives the pixels of the RTL and the reference", "[rtl][gate]") {
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  UartBoard<Vboard_core> rtl_board;
+  UartBoard<Vboard_gate> gate_board;
+  for (const Case& c : bridge_cases(vol)) {
+    INFO(c.what);
+    const tvr::Image ref = c.cfg.op == tvr::Op::Slice ? tvr::slice_image(c.cfg, vol)
+                                                      : tvr::render_frame(c.cfg, vol, 1).image;
+    const tvr::Image rtl = run_frame_over_uart(rtl_board, c.cfg, vol);
+    const tvr::Image gate = run_frame_over_uart(gate_board, c.cfg, vol);
+    require_same(gate, rtl);
+    require_same(gate, ref);
+  }
+}
+#endif

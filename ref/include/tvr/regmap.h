@@ -55,9 +55,10 @@ struct RegWrite {
 std::vector<RegWrite> register_writes(const FrameConfig& cfg);
 
 // The STATUS error code tvr_csr reports for the registers of cfg with a build of
-// max_bp_w x max_bp_h: the code of the first failing check in FrameConfig::validate()'s order
+// max_bp_w x max_bp_h and dims up to max_dim: the code of the first failing check in FrameConfig::validate()'s order
 // among those the registers can express; 0 when none fails.
-uint32_t config_error_code(const FrameConfig& cfg, uint32_t max_bp_w = 512, uint32_t max_bp_h = 512);
+uint32_t config_error_code(const FrameConfig& cfg, uint32_t max_bp_w = 512, uint32_t max_bp_h = 512,
+                           uint32_t max_dim = 256);
 
 // A register's name ("MODE", "CNT_SAMPLES"), "" for an unknown address.
 std::string register_name(uint32_t addr);

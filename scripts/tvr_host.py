@@ -1,0 +1,318 @@
+#!/usr/bin/env python3
+"""tvr_host.py: drives a tvr board over its UART (rtl/board/tvr_uart_bridge.sv protocol).
+
+  tvr_host.py --port DEV [--baud N] ping
+  tvr_host.py --port DEV read ADDR
+  tvr_host.py --port DEV write ADDR DATA
+  tvr_host.py --port DEV load VOLUME [--dims NXxNYxNZ]
+  tvr_host.py --port DEV frame --regs REGS [--volume VOLUME [--dims NXxNYxNZ]] --out FILE.png
+
+VOLUME is raw 8-bit, x fastest (voxel (x,y,z) at x + nx*(y + ny*z)); its dims come from
+--dims or from a NAME.NXxNYxNZ file name. REGS is the register dump of one frame written by
+`tvr-sim ... --dump-regs REGS` (lines "0xADDR 0xDATA", the last one CTRL START). The volume is
+laid out in the core's skewed P-bank order (ref/README.md section 6) and sent in the flat order
+word * P + bank; P is read from the board's PARAMS register. The frame is read back as it
+streams (6 bytes per pixel) and written as an RGBA PNG (and the depth as a 16-bit PNG next to
+it with --depth FILE.png). Needs only the Python standard library (pyserial if installed).
+"""
+import argparse
+import os
+import re
+import struct
+import sys
+import time
+import zlib
+
+OP_WRITE, OP_READ, OP_VOLUME, OP_PIXELS, OP_PING = 0x57, 0x52, 0x56, 0x50, 0x49
+STATUS_BASE = 0xA0
+REG_CTRL, REG_STATUS, REG_ID, REG_PARAMS = 0x000, 0x004, 0x008, 0x00C
+REG_VOL_DIMS, REG_VOL_SY, REG_VOL_SZ, REG_OUT_SIZE, REG_CNT_CYCLES = 0x014, 0x018, 0x01C, 0x098, 0x100
+ID_VALUE = 0x54565201
+
+
+class HostError(Exception):
+    pass
+
+
+class SerialPort:
+    """A raw 8N1 serial port: pyserial when present, else termios (Linux)."""
+
+    def __init__(self, dev, baud, timeout=5.0):
+        self.timeout = timeout
+        try:
+            import serial  # type: ignore
+            self.ser = serial.Serial(dev, baud, timeout=timeout)
+            self.fd = None
+            return
+        except ImportError:
+            self.ser = None
+        import termios
+        import tty
+        try:
+            self.fd = os.open(dev, os.O_RDWR | os.O_NOCTTY)
+        except OSError as e:
+            raise HostError("%s: cannot open the serial port (%s)" % (dev, e.strerror))
+        tty.setraw(self.fd)
+        attrs = termios.tcgetattr(self.fd)
+        speed = getattr(termios, "B%d" % baud, None)
+        if speed is None:
+            raise HostError("--baud %d: not a speed this system's termios knows" % baud)
+        attrs[4] = attrs[5] = speed
+        attrs[2] &= ~(termios.CSTOPB | termios.PARENB | termios.CRTSCTS)
+        attrs[2] |= termios.CS8 | termios.CLOCAL | termios.CREAD
+        termios.tcsetattr(self.fd, termios.TCSANOW, attrs)
+        termios.tcflush(self.fd, termios.TCIOFLUSH)
+
+    def write(self, data):
+        if self.ser is not None:
+            self.ser.write(data)
+            return
+        view = memoryview(data)
+        while view:
+            n = os.write(self.fd, view)
+            view = view[n:]
+
+    def read(self, n):
+        if self.ser is not None:
+            data = self.ser.read(n)
+        else:
+            import select
+            data = bytearray()
+            deadline = time.monotonic() + self.timeout
+            while len(data) < n:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    break
+                r, _, _ = select.select([self.fd], [], [], left)
+                if r:
+                    chunk = os.read(self.fd, n - len(data))
+                    if chunk:
+                        data += chunk
+                        deadline = time.monotonic() + self.timeout
+        if len(data) != n:
+            raise HostError("serial: expected %d bytes, got %d (board not answering?)" % (n, len(data)))
+        return bytes(data)
+
+
+class Board:
+    def __init__(self, port):
+        self.port = port
+
+    def _status(self, what, byte):
+        if byte & 0xF0 != STATUS_BASE:
+            raise HostError("%s: bad reply byte 0x%02x (is the bitstream loaded, the baud right?)" % (what, byte))
+        if byte & 0x08:
+            raise HostError("%s: the board lost a byte (framing error or overrun)" % what)
+        if byte & 0x03:
+            raise HostError("%s: AXI response %d" % (what, byte & 3))
+        return byte
+
+    def ping(self):
+        self.port.write(bytes([OP_PING]))
+        self._status("ping", self.port.read(1)[0])
+
+    def write(self, addr, data):
+        self.port.write(struct.pack("<BHI", OP_WRITE, addr, data & 0xFFFFFFFF))
+        self._status("write 0x%03x" % addr, self.port.read(1)[0])
+
+    def write_many(self, writes):
+        """Writes streamed back to back (each answered by one status byte)."""
+        msg = b"".join(struct.pack("<BHI", OP_WRITE, a, d & 0xFFFFFFFF) for a, d in writes)
+        self.port.write(msg)
+        acks = self.port.read(len(writes))
+        for (a, _), b in zip(writes, acks):
+            self._status("write 0x%03x" % a, b)
+
+    def read(self, addr):
+        self.port.write(struct.pack("<BH", OP_READ, addr))
+        reply = self.port.read(5)
+        self._status("read 0x%03x" % addr, reply[0])
+        return struct.unpack("<I", reply[1:])[0]
+
+    def load_flat(self, flat):
+        self.port.write(struct.pack("<BII", OP_VOLUME, 0, len(flat)))
+        for i in range(0, len(flat), 4096):
+            self.port.write(flat[i:i + 4096])
+        self._status("volume load", self.port.read(1)[0])
+
+    def read_pixels(self, n):
+        self.port.write(struct.pack("<BI", OP_PIXELS, n))
+        data = self.port.read(6 * n + 1)
+        st = data[-1]
+        if st & 0x04:
+            raise HostError("pixels: the stream's first-pixel flag was not where expected")
+        self._status("pixels", st)
+        return data[:-1]
+
+
+def parse_dims(text, what):
+    m = re.fullmatch(r"(\d+)x(\d+)x(\d+)", text)
+    if not m:
+        raise HostError("%s: dims must be NXxNYxNZ, not '%s'" % (what, text))
+    dims = tuple(int(g) for g in m.groups())
+    if not all(1 <= d <= 256 for d in dims):
+        raise HostError("%s: each dim must be 1..256" % what)
+    return dims
+
+
+def read_volume(path, dims_arg):
+    if dims_arg:
+        dims = parse_dims(dims_arg, "--dims")
+    else:
+        m = re.search(r"\.(\d+x\d+x\d+)(\.raw)?$", os.path.basename(path))
+        if not m:
+            raise HostError("%s: no --dims and the name does not end in .NXxNYxNZ" % path)
+        dims = parse_dims(m.group(1), path)
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        raise HostError("%s: %s" % (path, e.strerror))
+    if len(data) != dims[0] * dims[1] * dims[2]:
+        raise HostError("%s: %d bytes, but %dx%dx%d 8-bit voxels are %d" %
+                        (path, len(data), dims[0], dims[1], dims[2], dims[0] * dims[1] * dims[2]))
+    return dims, data
+
+
+def flat_layout(dims, data, lanes):
+    """The skewed P-bank layout (bank = (x+y+z) mod P, word = x/P + SY*y + SZ*z) as the flat
+    byte order word * P + bank that tvr_bram_volume and tvr_axi_read_master expect."""
+    nx, ny, nz = dims
+    sy = (nx + lanes - 1) // lanes
+    sz = sy * ny
+    flat = bytearray(sz * nz * lanes)
+    shift = lanes.bit_length() - 1
+    for z in range(nz):
+        for y in range(ny):
+            row = data[nx * (y + ny * z):nx * (y + ny * z) + nx]
+            base = (sy * y + sz * z) * lanes
+            for x in range(nx):
+                flat[base + (x >> shift) * lanes + ((x + y + z) & (lanes - 1))] = row[x]
+    return flat, sy, sz
+
+
+def read_regs(path):
+    writes = []
+    try:
+        with open(path) as f:
+            for n, line in enumerate(f, 1):
+                line = line.split("#", 1)[0].strip()
+                if not line:
+                    continue
+                parts = line.split()
+                if len(parts) != 2:
+                    raise HostError("%s:%d: expected 'ADDR DATA'" % (path, n))
+                try:
+                    writes.append((int(parts[0], 0), int(parts[1], 0)))
+                except ValueError:
+                    raise HostError("%s:%d: not a number" % (path, n))
+    except OSError as e:
+        raise HostError("%s: %s" % (path, e.strerror))
+    if not writes:
+        raise HostError("%s: no register writes" % path)
+    return writes
+
+
+def png_chunk(tag, data):
+    return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
+
+
+def write_png(path, w, h, rows, color_type, bit_depth):
+    raw = b"".join(b"\x00" + r for r in rows)
+    png = b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, bit_depth, color_type, 0, 0, 0))
+    png += png_chunk(b"IDAT", zlib.compress(raw, 6)) + png_chunk(b"IEND", b"")
+    with open(path, "wb") as f:
+        f.write(png)
+
+
+def board_lanes(board):
+    ident = board.read(REG_ID)
+    if ident != ID_VALUE:
+        raise HostError("ID register reads 0x%08x, not 0x%08x: not a tvr core" % (ident, ID_VALUE))
+    return board.read(REG_PARAMS) & 0xF
+
+
+def cmd_load(board, path, dims_arg):
+    lanes = board_lanes(board)
+    dims, data = read_volume(path, dims_arg)
+    flat, sy, sz = flat_layout(dims, data, lanes)
+    t0 = time.monotonic()
+    board.load_flat(flat)
+    print("tvr_host: loaded %s (%dx%dx%d, P=%d, %d bytes) in %.1f s" %
+          (path, dims[0], dims[1], dims[2], lanes, len(flat), time.monotonic() - t0))
+    return dims, sy, sz
+
+
+def cmd_frame(board, args):
+    writes = read_regs(args.regs)
+    regs = dict(writes)
+    lanes = board_lanes(board)
+    if args.volume:
+        dims, sy, sz = cmd_load(board, args.volume, args.dims)
+        if REG_VOL_DIMS in regs:
+            rd = regs[REG_VOL_DIMS]
+            rdims = (1 + (rd & 0xFF), 1 + ((rd >> 8) & 0xFF), 1 + ((rd >> 16) & 0xFF))
+            if rdims != tuple(dims):
+                raise HostError("%s: registers are for a %dx%dx%d volume, %s is %dx%dx%d" %
+                                ((args.regs,) + rdims + (args.volume,) + tuple(dims)))
+        if regs.get(REG_VOL_SY, sy) != sy:
+            raise HostError("%s: VOL_SY is %d, the board's P=%d needs %d (dump with --lanes %d)" %
+                            (args.regs, regs[REG_VOL_SY], lanes, sy, lanes))
+    if REG_OUT_SIZE not in regs:
+        raise HostError("%s: no OUT_SIZE write" % args.regs)
+    w, h = regs[REG_OUT_SIZE] & 0xFFFF, regs[REG_OUT_SIZE] >> 16
+    board.write_many(writes)  # the last write is CTRL START
+    t0 = time.monotonic()
+    data = board.read_pixels(w * h)
+    secs = time.monotonic() - t0
+    status = board.read(REG_STATUS)
+    if status & 0x4:
+        raise HostError("the core reports error code %d (STATUS 0x%08x)" % ((status >> 8) & 0xFF, status))
+    cycles = board.read(REG_CNT_CYCLES)
+    rows = [bytes(data[6 * (y * w + x) + c] for x in range(w) for c in range(4)) for y in range(h)]
+    write_png(args.out, w, h, rows, 6, 8)
+    if args.depth:
+        drows = [b"".join(struct.pack(">H", data[6 * (y * w + x) + 4] | data[6 * (y * w + x) + 5] << 8)
+                          for x in range(w)) for y in range(h)]
+        write_png(args.depth, w, h, drows, 0, 16)
+    print("tvr_host: %dx%d frame -> %s (%d core cycles, %.1f s over the UART)" % (w, h, args.out, cycles, secs))
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description="drive a tvr board over its UART")
+    ap.add_argument("--port", required=True, help="serial device, e.g. /dev/ttyUSB1")
+    ap.add_argument("--baud", type=int, default=1000000)
+    ap.add_argument("--timeout", type=float, default=5.0, help="seconds without a byte that count as no answer")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    sub.add_parser("ping")
+    p = sub.add_parser("read"); p.add_argument("addr")
+    p = sub.add_parser("write"); p.add_argument("addr"); p.add_argument("data")
+    p = sub.add_parser("load"); p.add_argument("volume"); p.add_argument("--dims")
+    p = sub.add_parser("frame")
+    p.add_argument("--regs", required=True)
+    p.add_argument("--volume")
+    p.add_argument("--dims")
+    p.add_argument("--out", required=True)
+    p.add_argument("--depth")
+    args = ap.parse_args(argv)
+    try:
+        board = Board(SerialPort(args.port, args.baud, args.timeout))
+        if args.cmd == "ping":
+            board.ping()
+            print("tvr_host: board answers")
+        elif args.cmd == "read":
+            print("0x%08x" % board.read(int(args.addr, 0)))
+        elif args.cmd == "write":
+            board.write(int(args.addr, 0), int(args.data, 0))
+        elif args.cmd == "load":
+            cmd_load(board, args.volume, args.dims)
+        elif args.cmd == "frame":
+            cmd_frame(board, args)
+    except HostError as e:
+        print("tvr_host: %s" % e, file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
