@@ -6,10 +6,10 @@
 #include "tvr/volume.h"
 
 namespace tvr {
-// How the ideal rays sample the volume.
+// How the ideal rays sample the volume (nearest: the float counterpart of reading voxels).
 enum class IdealSampling { Trilinear, Nearest };
 Image ideal_render(const Volume& vol, const View& view, const RenderOptions& options,
-                   IdealSampling sampling = IdealSampling::Trilinear);
+                   IdealSampling sampling = IdealSampling::Nearest);
 // PSNR in dB of a against b over the rgb channels (inf when identical).
 double psnr(const Image& a, const Image& b);
 }  // namespace tvr
