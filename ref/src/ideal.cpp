@@ -1,9 +1,10 @@
 // tvr::ideal_render and tvr::psnr: the float "ideal" renderer that the fixed-point pipeline is
-// measured against. One continuous ray per viewport pixel (through the pixel centre, along -n),
-// one sample per slice of the principal axis, trilinear or nearest sampling, the five ray
-// operators in float, float normals (five polygons of neighbouring pixels' hit points, or the
-// gradient of the interpolated volume) and float Phong. No smoothing: the float normals of a
-// continuous surface need none. No twin in the RTL.
+// measured against. Continuous rays along -n, 3x3 per viewport pixel (averaged: a box-filtered
+// image), one sample per slice of the principal axis, trilinear or nearest sampling, the five
+// ray operators in float (same opacity limit), float Phong with the normal of the continuous
+// surface (where the trilinear interpolant first reaches the threshold, or the lowest value the
+// TF shows): five polygons of neighbouring rays' surface points, or the interpolant's gradient.
+// No smoothing: the float normals of a continuous surface need none. No twin in the RTL.
 #include "tvr/ideal.h"
 
 #include <algorithm>
