@@ -23,7 +23,7 @@ yosys -q -l "$bdir/yosys.log" -p "
 grep -c '\$_' "$net" > /dev/null || true
 
 echo "gate_check: building the bench with the netlist in $bdir/cmake"
-cmake -S "$ROOT" -B "$bdir/cmake" -DCMAKE_BUILD_TYPE=Release -DTVR_BOARD_GATE_NETLIST="$net" > "$bdir/cmake.log"
+cmake -S "$ROOT" -B "$bdir/cmake" -DCMAKE_BUILD_TYPE=Release -DTVR_BOARD_TESTS=ON -DTVR_BOARD_GATE_NETLIST="$net" > "$bdir/cmake.log"
 cmake --build "$bdir/cmake" -j "${JOBS:-2}" --target tvr_board_tests > "$bdir/build.log"
 echo "gate_check: netlist vs RTL vs reference"
 "$bdir/cmake/tests/rtl/tvr_board_tests" "[gate]"

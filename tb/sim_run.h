@@ -17,9 +17,19 @@ template <class Model, int Lanes, int MemAddrW>
 class SimRun {
  public:
   SimRun(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt)
-      : cfg_(cfg), opt_(opt), mem_(tvr::AddrUnit(cfg).memory_image(vol), opt.mem), rng_(opt.seed ^ 0x5bd1e995) {
+      : cfg_(cfg), opt_(opt), mem_(memory_image(cfg, vol), opt.mem), rng_(opt.seed ^ 0x5bd1e995) {
     if (!opt.trace_path.empty()) h_.open_trace(opt.trace_path, opt.trace_start, opt.trace_cycles);
     limit_ = opt.cycle_limit ? opt.cycle_limit : default_cycle_limit(cfg, opt);
+  }
+
+  // The volume as the memory holds it for this build, whatever the (maybe bad) registers say.
+  static std::vector<std::vector<uint8_t>> memory_image(const tvr::FrameConfig& cfg, const tvr::Volume& vol) {
+    tvr::FrameConfig layout = cfg;
+    layout.lanes = Lanes;
+    layout.stride_y = (uint32_t(vol.nx()) + Lanes - 1) / Lanes;
+    layout.stride_z = layout.stride_y * uint32_t(vol.ny());
+    layout.k_axis = std::min<uint32_t>(cfg.k_axis, 2);
+    return tvr::AddrUnit(layout).memory_image(vol);
   }
 
   SimResult run() {

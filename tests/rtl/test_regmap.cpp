@@ -87,15 +87,15 @@ TEST_CASE("regmap: register_writes follows the map, then the three LUTs", "[rtl]
   const tvr::FrameConfig cfg = sphere_config();
   REQUIRE(cfg.validate().empty());
   const auto w = tvr::register_writes(cfg);
-  REQUIRE(w.size() == 45 + 3 + 256 + 256 + 384);
+  REQUIRE(w.size() == 44 + 3 + 256 + 256 + 384);
   CHECK(w.front().addr == tvr::reg::kOp);
-  for (size_t i = 1; i < 45; ++i) CHECK(w[i].addr > w[i - 1].addr);
-  CHECK(w[44].addr == tvr::reg::kSliceTz);
-  CHECK(w[45].addr == tvr::reg::kLutAddr);
-  CHECK(w[45].data == (tvr::reg::kLutTf << 16));
-  CHECK(w[45 + 257].data == (tvr::reg::kLutSpec << 16));
-  CHECK(w[45 + 514].data == (tvr::reg::kLutRsqrt << 16));
-  for (size_t i = 0; i < 384; ++i) CHECK(w[45 + 515 + i].data == cfg.rsqrt[i]);
+  for (size_t i = 1; i < 44; ++i) CHECK(w[i].addr > w[i - 1].addr);
+  CHECK(w[43].addr == tvr::reg::kSliceTz);
+  CHECK(w[44].addr == tvr::reg::kLutAddr);
+  CHECK(w[44].data == (tvr::reg::kLutTf << 16));
+  CHECK(w[44 + 257].data == (tvr::reg::kLutSpec << 16));
+  CHECK(w[44 + 514].data == (tvr::reg::kLutRsqrt << 16));
+  for (size_t i = 0; i < 384; ++i) CHECK(w[44 + 515 + i].data == cfg.rsqrt[i]);
   // Field packing of a few registers.
   auto value = [&](uint32_t addr) {
     for (const auto& x : w)

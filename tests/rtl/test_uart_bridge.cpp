@@ -38,6 +38,8 @@ class UartBoard {
     for (int i = 0; i < 4; ++i) tick();
     m_->rst_ni = 1;
     tick();
+    rx_.clear();  // the line is undefined until reset: drop what the model saw
+    rx_phase_ = 0;
   }
   ~UartBoard() { m_->final(); }
 
@@ -200,7 +202,9 @@ tvr::FrameConfig render_config(const tvr::Volume& vol, tvr::Mode mode, bool shad
 TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
   UartBoard<Vboard_core> b;
   b.send({0x49});
-  REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
+  const auto ping = b.receive(1, 20 * kByteCycles);
+  REQUIRE(ping.size() == 1);
+  REQUIRE(int(ping[0]) == kStatusOk);
   CHECK(read_reg(b, tvr::reg::kId) == tvr::reg::kIdValue);
   b.send({0x13});
   REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{0xEE});
