@@ -110,13 +110,16 @@ module tvr_brick_scan #(
   end
 
   // ---------------------------------------------------------------- consumer
-  logic [BmAddrW-1:0] addr_q, total;
+  // Brick counts need one bit more than a brick coordinate (32 bricks for a dim of 256),
+  // the total one bit more than an address (2^BmAddrW bricks).
+  logic [BmAddrW-1:0] addr_q;
+  logic [BmAddrW:0]   total, nbx, nby, nbz;
   logic [7:0]         min_q, max_q;
   logic               busy_q;
-  assign total = (BmAddrW'(cfg_i.nx_m1) >> LB) + BmAddrW'(1);
-  logic [BmAddrW-1:0] nby, nbz;
-  assign nby = (BmAddrW'(cfg_i.ny_m1) >> LB) + BmAddrW'(1);
-  assign nbz = (BmAddrW'(cfg_i.nz_m1) >> LB) + BmAddrW'(1);
+  assign nbx   = (BmAddrW+1)'(cfg_i.nx_m1 >> LB) + (BmAddrW+1)'(1);
+  assign nby   = (BmAddrW+1)'(cfg_i.ny_m1 >> LB) + (BmAddrW+1)'(1);
+  assign nbz   = (BmAddrW+1)'(cfg_i.nz_m1 >> LB) + (BmAddrW+1)'(1);
+  assign total = nbx * nby * nbz;
 
   logic [7:0] beat_min, beat_max;
   always_comb begin
@@ -153,7 +156,7 @@ module tvr_brick_scan #(
           min_q  <= 8'd255;
           max_q  <= 8'd0;
           addr_q <= addr_q + 1'b1;
-          if (addr_q + 1'b1 == BmAddrW'(total * nby * nbz)) begin
+          if ({1'b0, addr_q} + 1'b1 == total) begin
             busy_q <= 1'b0;
             done_o <= 1'b1;
           end

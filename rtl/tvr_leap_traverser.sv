@@ -123,7 +123,7 @@ module tvr_leap_traverser #(
 
   // ---------------------------------------------------------------- frame constants
   logic [8:0] na, nb, nk;
-  logic [BrickW-1:0] nbx, nby;
+  logic [BrickW:0] nbx, nby;      // bricks along x, y: 1..2^BrickW (32 for a dim of 256)
   always_comb begin
     unique case (cfg_i.k_axis)
       2'd0:    begin na = {1'b0, cfg_i.ny_m1}; nb = {1'b0, cfg_i.nz_m1}; nk = {1'b0, cfg_i.nx_m1}; end
@@ -133,8 +133,8 @@ module tvr_leap_traverser #(
     na = na + 9'd1;
     nb = nb + 9'd1;
     nk = nk + 9'd1;
-    nbx = BrickW'(cfg_i.nx_m1 >> LB) + BrickW'(1);
-    nby = BrickW'(cfg_i.ny_m1 >> LB) + BrickW'(1);
+    nbx = (BrickW+1)'(cfg_i.nx_m1 >> LB) + (BrickW+1)'(1);
+    nby = (BrickW+1)'(cfg_i.ny_m1 >> LB) + (BrickW+1)'(1);
   end
 
   // clamp(t, 0, 256)
@@ -239,7 +239,7 @@ module tvr_leap_traverser #(
   // (a, b, k) brick -> (x, y, z) brick -> address bx + nbx*(by + nby*bz).
   function automatic logic [BmAddrW-1:0] brick_addr(input logic [BrickW-1:0] ba,
       input logic [BrickW-1:0] bb, input logic [BrickW-1:0] bk, input logic [1:0] k_axis,
-      input logic [BrickW-1:0] nbx_f, input logic [BrickW-1:0] nby_f);
+      input logic [BrickW:0] nbx_f, input logic [BrickW:0] nby_f);
     logic [BrickW-1:0] bx, by, bz;
     unique case (k_axis)
       2'd0:    begin bx = bk; by = ba; bz = bb; end

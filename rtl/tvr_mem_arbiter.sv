@@ -57,6 +57,9 @@ module tvr_mem_arbiter #(
       end
     end
 
+    logic           hold_q;
+    logic [IdW-1:0] hold_id_q, sel_id;
+
     // Id FIFO.
     logic [IdW-1:0]  ids_q [Depth];
     logic [PtrW-1:0] wr_ptr_q, rd_ptr_q;
@@ -70,8 +73,6 @@ module tvr_mem_arbiter #(
     assign mem_req_addr_o[p*AddrW +: AddrW] = cl_req_addr_i[(32'(sel_id)*Banks + p)*AddrW +: AddrW];
 
     // Grant held while the memory stalls a request.
-    logic           hold_q;
-    logic [IdW-1:0] hold_id_q, sel_id;
     assign sel_id = hold_q ? hold_id_q : grant_id;
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin

@@ -42,7 +42,7 @@ unpack() {  # package
     if [ -z "$deb" ]; then
       say "downloading $pkg into $cache_dir"
       (cd "$cache_dir" && apt-get download "$pkg" >"$cache_dir/$pkg.log" 2>&1) ||
-        die "apt-get download $pkg failed (see $cache_dir/$pkg.log; is the network up and 'apt-get update' done?)"
+        die "apt-get download $pkg failed: $(tail -n1 "$cache_dir/$pkg.log") (full log: $cache_dir/$pkg.log; is the network up and 'apt-get update' done?)"
       deb="$(ls "$cache_dir"/"${pkg}"_*.deb 2>/dev/null | head -n1 || true)"
       [ -n "$deb" ] || die "apt-get download $pkg produced no .deb in $cache_dir"
     else

@@ -22,7 +22,7 @@ echo "wave: tracing one frame into $fst"
   --shading phong --azimuth 30 --elevation 20 --trace "$fst" --out "$out/wave.png"
 
 P=4; A=24  # the build's Lanes and MemAddrW (tb/CMakeLists.txt)
-t=TOP.tvr_top
+t=top.tvr_top
 group() {  # name, then signals
   local name="$1"; shift
   printf '@800200\n-%s\n' "$name"

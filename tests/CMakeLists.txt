@@ -4,7 +4,9 @@ add_executable(tvr_ref_tests main.cpp ${TVR_REF_TESTS})
 target_link_libraries(tvr_ref_tests PRIVATE tvr_ref Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_ref_tests PRIVATE TVR_DATA_DIR="${TVR_DATA_DIR}"
                            TVR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TVR_TVR_EXE="$<TARGET_FILE:tvr>")
-catch_discover_tests(tvr_ref_tests TEST_PREFIX "ref/" PROPERTIES TIMEOUT 600)
+# The [slow] cases get the ctest label "slow" (make test-fast leaves them out).
+catch_discover_tests(tvr_ref_tests TEST_SPEC "~[slow]" TEST_PREFIX "ref/" PROPERTIES TIMEOUT 600)
+catch_discover_tests(tvr_ref_tests TEST_SPEC "[slow]" TEST_PREFIX "ref/" PROPERTIES TIMEOUT 1200 LABELS slow)
 
 if(TVR_BUILD_RTL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rtl/CMakeLists.txt)
   add_subdirectory(rtl)

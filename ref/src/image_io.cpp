@@ -1,5 +1,5 @@
 // write_image / write_gray16 / read_image / read_gray16 through OpenImageIO; atomic writes by a
-// temporary file and rename. Twin: used by tb/ for the RTL's images.
+// temporary file and rename. Twin: none (host side).
 #include "tvr/image_io.h"
 
 #include <unistd.h>

@@ -85,11 +85,14 @@ TEST_CASE("frame: P = 1 gives the P = 4 image in more cycles", "[image]") {
 TEST_CASE("frame: leaping gives the same image in fewer cycles", "[image]") {
   for (const char* mode : {"firsthit", "average", "mip", "minip", "composite"}) {
     SECTION(mode) {
-      const auto args = render({"--mode", mode, "--azimuth", "10", "--elevation", "5"});
+      // A box in empty space: most bricks are empty for every mode.
+      const std::vector<std::string> args = {"render", "--phantom", "box:48", "--viewport", "32x32", "--lanes", "4",
+                                             "--mode", mode, "--azimuth", "10", "--elevation", "5"};
       const FrameRun leap = run_frame(args);
       const FrameRun walk = run_frame(with(args, {"--no-leap"}));
       CHECK(tvr_tb::count_differences(leap.rtl.image, walk.rtl.image) == 0);
       CHECK(leap.rtl.counters.leaps > 0);
+      CHECK(leap.rtl.counters.samples < walk.rtl.counters.samples);
       CHECK(walk.rtl.counters.leaps == 0);
       CHECK(leap.rtl.counters.cycles < walk.rtl.counters.cycles);
     }

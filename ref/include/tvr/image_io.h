@@ -1,8 +1,8 @@
 // Image files: the output image (viewport or slice) as gray, RGB, RGBA or 16-bit depth, and
 // 16-bit gray planes, through OpenImageIO (the format follows the file's extension: .png,
 // .tif, .exr, .pgm, ...). Writes go to a temporary file in the same directory that is renamed
-// into place, so a half-written file is never left. Twin: tb/ uses the same calls to write the
-// RTL's images and to read them back for comparisons.
+// into place, so a half-written file is never left. Twin: none (host side; for the reference's
+// and the testbench's images alike).
 #pragma once
 #include <cstdint>
 #include <string>
