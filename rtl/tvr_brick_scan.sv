@@ -116,9 +116,9 @@ module tvr_brick_scan #(
   logic [BmAddrW:0]   total, nbx, nby, nbz;
   logic [7:0]         min_q, max_q;
   logic               busy_q;
-  assign nbx   = (BmAddrW+1)'(cfg_i.nx_m1 >> LB) + (BmAddrW+1)'(1);
-  assign nby   = (BmAddrW+1)'(cfg_i.ny_m1 >> LB) + (BmAddrW+1)'(1);
-  assign nbz   = (BmAddrW+1)'(cfg_i.nz_m1 >> LB) + (BmAddrW+1)'(1);
+  assign nbx   = ((BmAddrW+1)'(cfg_i.nx_m1) >> LB) + (BmAddrW+1)'(1);
+  assign nby   = ((BmAddrW+1)'(cfg_i.ny_m1) >> LB) + (BmAddrW+1)'(1);
+  assign nbz   = ((BmAddrW+1)'(cfg_i.nz_m1) >> LB) + (BmAddrW+1)'(1);
   assign total = nbx * nby * nbz;
 
   logic [7:0] beat_min, beat_max;

@@ -23,16 +23,17 @@ done
 engine_view=(--azimuth 40 --elevation 25 --viewport 512x512)
 run() { echo "+ ${*#$root/}"; "$@"; }
 
+phong=(--shading phong --light 0.3,0.8,1 --ka 0.25 --kd 0.9 --ks 0.4)
 run "$tvr" render "$engine" "${engine_view[@]}" --mode firsthit --threshold 80 \
-  --shading phong --smooth 3,30 --out "$out/engine-phong.png"
+  "${phong[@]}" --normals gradient --out "$out/engine-phong.png" --stats
 run "$tvr" render "$engine" "${engine_view[@]}" --mode composite --tf ct-bone \
-  --out "$out/engine-composite.png"
-run "$tvr" render "$brain" --azimuth 90 --elevation 0 --vup 0,0,1 --viewport 512x512 --mode mip \
-  --out "$out/brain-mip.png"
+  "${phong[@]}" --smooth 3,30 --out "$out/engine-composite.png" --stats
+run "$tvr" render "$brain" --vpn 0.3,0,1 --vup 0,-1,0 --viewport 512x512 --mode mip \
+  --out "$out/brain-mip.png" --stats
 
 echo "demo: RTL run of the engine CT (tvr-sim, Verilator)"
 run "$sim" render "$engine" --azimuth 40 --elevation 25 --viewport 256x256 --mode firsthit \
-  --threshold 80 --shading phong --smooth 3,30 --out "$out/engine-rtl.png"
+  --threshold 80 "${phong[@]}" --smooth 3,30 --out "$out/engine-rtl.png"
 
 echo
 echo "demo: images written:"

@@ -30,7 +30,7 @@ target_link_libraries(tvr_top_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_top_tests PRIVATE TVR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # [slow] cases get the ctest label "slow" (make test-fast leaves them out).
 catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS rtl)
-catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 1800 LABELS "rtl;slow")
+catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 1800 LABELS "rtl\\;slow")
 
 file(GLOB _image_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/image/*.cpp)
 add_executable(tvr_image_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp ${_image_tests})
@@ -38,4 +38,4 @@ target_include_directories(tvr_image_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/ima
 target_link_libraries(tvr_image_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_image_tests PRIVATE TVR_DATA_DIR="${TVR_DATA_DIR}")
 catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS image)
-catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS "image;slow")
+catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS "image\\;slow")
