@@ -2,7 +2,8 @@
 //   one scan of the volume through tvr_addr_unit (ref/README.md section 5). Bricks in order
 //   bx, by, bz (x fastest), inside a brick rows of P voxels along x, then y, then z; one beat
 //   per cycle out, each beat's voxels folded into the running min/max as they return; the last
-//   beat of a brick writes bm[bx + nbx*(by + nby*bz)] = {max, min}.
+//   beat of a brick writes bm[{bz, by, bx}] = {max, min} (each coordinate BrickW bits, no
+//   multiplier; tvr_leap_traverser reads the same layout).
 //   Cycles: about nx*ny*nz/P + memory latency. Mirrors tvr::BrickScan in ref/.
 module tvr_brick_scan #(
   parameter int unsigned Lanes      = 4,
@@ -110,8 +111,8 @@ module tvr_brick_scan #(
   end
 
   // ---------------------------------------------------------------- consumer
-  // Brick counts need one bit more than a brick coordinate (32 bricks for a dim of 256),
-  // the total one bit more than an address (2^BmAddrW bricks).
+  // Bricks written so far; the counts need one bit more than a brick coordinate (32 bricks for
+  // a dim of 256), the total one bit more than an address (2^BmAddrW bricks).
   logic [BmAddrW-1:0] addr_q;
   logic [BmAddrW:0]   total, nbx, nby, nbz;
   logic [7:0]         min_q, max_q;
@@ -133,7 +134,9 @@ module tvr_brick_scan #(
 
   assign in_ready_o = 1'b1;
   assign bm_we_o    = in_valid_i && in_beat_i.last;
-  assign bm_addr_o  = addr_q;
+  // The last beat of a brick carries its x0, y, z: the brick's coordinates.
+  assign bm_addr_o  = {BrickW'(in_beat_i.k >> LB), BrickW'(in_beat_i.b >> LB),
+                       BrickW'(in_beat_i.a >> LB)};
   assign bm_data_o  = {beat_max, beat_min};
   assign busy_o     = busy_q;
 

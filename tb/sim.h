@@ -24,6 +24,7 @@ struct SimOptions {
   uint64_t trace_start = 0, trace_cycles = 0;
   bool scan_first = true;       // leaping render: CTRL.SCAN before START (else the core scans)
   std::vector<tvr::RegWrite> extra_writes;  // after the configuration, before START
+  std::vector<uint32_t> read_back;          // registers read after the writes, before START
 };
 
 // Counter registers in the order of the map (CNT_CYCLES .. CNT_PIXELS).
@@ -42,6 +43,8 @@ struct SimResult {
   uint64_t cycle_limit = 0;
   uint64_t mem_requests = 0;
   size_t mem_max_in_flight = 0;
+  std::vector<uint32_t> read_back;      // values of SimOptions::read_back
+  std::vector<bool> read_back_slverr;   // ... and whether the read answered SLVERR
   std::string failure;          // hang, protocol or memory error; empty when the run was clean
 };
 

@@ -47,6 +47,11 @@ class SimRun {
       check_id();
       for (const auto& w : tvr::register_writes(cfg_)) axil_write(w.addr, w.data);
       for (const auto& w : opt_.extra_writes) axil_write(w.addr, w.data, /*allow_error=*/true);
+      for (uint32_t a : opt_.read_back) {
+        bool slverr = false;
+        r.read_back.push_back(axil_read(a, &slverr));
+        r.read_back_slverr.push_back(slverr);
+      }
       if (cfg_.op == tvr::Op::Render && cfg_.leap && opt_.scan_first) scan();
       const uint64_t start = h_.cycle();
       axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlStart);
@@ -170,7 +175,7 @@ class SimRun {
       throw tvr::Error("AXI4-Lite: write of " + hex(data) + " to " + name(addr) + " answered SLVERR");
   }
 
-  uint32_t axil_read(uint32_t addr) {
+  uint32_t axil_read(uint32_t addr, bool* slverr = nullptr) {
     auto& t = h_.top();
     t.s_axil_araddr = addr;
     t.s_axil_arvalid = 1;
@@ -186,7 +191,8 @@ class SimRun {
       timeout(t0, addr, "read data");
     } while (!r_fire_);
     t.s_axil_rready = 0;
-    if (rresp_ != 0) throw tvr::Error("AXI4-Lite: read of " + name(addr) + " answered SLVERR");
+    if (slverr) *slverr = rresp_ != 0;
+    else if (rresp_ != 0) throw tvr::Error("AXI4-Lite: read of " + name(addr) + " answered SLVERR");
     return rdata_;
   }
 

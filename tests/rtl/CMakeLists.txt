@@ -28,9 +28,10 @@ add_executable(tvr_top_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_regmap.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_top.cpp)
 target_link_libraries(tvr_top_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_top_tests PRIVATE TVR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# [slow] cases get the ctest label "slow" (make test-fast leaves them out).
+# [slow] cases get the ctest label "slow" only (make test-fast leaves them out); the rest
+# "rtl" or "image". (Catch2 v2 discovery cannot pass a list of labels.)
 catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS rtl)
-catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 1800 LABELS "rtl\\;slow")
+catch_discover_tests(tvr_top_tests TEST_PREFIX "rtl/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 1800 LABELS slow)
 
 file(GLOB _image_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/image/*.cpp)
 add_executable(tvr_image_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp ${_image_tests})
@@ -38,4 +39,4 @@ target_include_directories(tvr_image_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/ima
 target_link_libraries(tvr_image_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_image_tests PRIVATE TVR_DATA_DIR="${TVR_DATA_DIR}")
 catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS image)
-catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS "image\\;slow")
+catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS slow)

@@ -111,3 +111,43 @@ TEST_CASE("top: a leaping render without bricks scans first by itself", "[rtl]")
   CHECK(tvr_tb::count_differences(a.image, ref) == 0);
   CHECK(tvr_tb::count_differences(b.image, ref) == 0);
 }
+
+TEST_CASE("top: registers read back their written bits; LUT_ADDR advances; unmapped is SLVERR", "[rtl]") {
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  tvr::FrameConfig cfg = small_config(vol, 4);
+  cfg.i0 = -7;  // a negative field, stored in 16 bits
+  const auto writes = tvr::register_writes(cfg);
+  tvr_tb::SimOptions opt;
+  std::vector<uint32_t> cfg_regs;
+  for (const auto& w : writes)
+    if (w.addr != tvr::reg::kLutAddr && w.addr != tvr::reg::kLutData) cfg_regs.push_back(w.addr);
+  opt.read_back = cfg_regs;
+  opt.read_back.push_back(tvr::reg::kLutAddr);
+  opt.read_back.push_back(tvr::reg::kParams);
+  opt.read_back.push_back(tvr::reg::kStatus);
+  opt.read_back.push_back(0x09C);  // a hole in the map
+  opt.read_back.push_back(0x200);  // beyond the counters
+  const tvr_tb::SimResult r = tvr_tb::sim_frame(cfg, vol, opt);
+  REQUIRE(r.failure == "");
+  REQUIRE(r.read_back.size() == opt.read_back.size());
+  size_t i = 0;
+  for (const auto& w : writes) {
+    if (w.addr == tvr::reg::kLutAddr || w.addr == tvr::reg::kLutData) continue;
+    INFO(tvr::register_name(w.addr));
+    CHECK(r.read_back[i] == w.data);
+    CHECK_FALSE(r.read_back_slverr[i]);
+    ++i;
+  }
+  CHECK(r.read_back[i++] == ((tvr::reg::kLutRsqrt << 16) | tvr::kRsqrtLutSize));  // index after 384 writes
+  const uint32_t params = r.read_back[i++];
+  CHECK((params & 0xF) == 4);
+  CHECK(((params >> 4) & 0xF) == 3);
+  CHECK(((params >> 8) & 0x3FF) == 511);
+  CHECK(((params >> 18) & 0x3FF) == 511);
+  CHECK((params >> 28) == 8);
+  CHECK(r.read_back[i++] == 0);  // STATUS after reset: idle, no bricks yet
+  CHECK(r.read_back_slverr[i++]);
+  CHECK(r.read_back_slverr[i++]);
+  CHECK(r.error_code == 0);
+  CHECK(tvr_tb::count_differences(r.image, tvr::render_frame(cfg, vol, 1).image) == 0);
+}

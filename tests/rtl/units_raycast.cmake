@@ -19,11 +19,11 @@ add_executable(tvr_raycast_tests ${TVR_ROOT}/tests/main.cpp
 target_include_directories(tvr_raycast_tests PRIVATE ${TVR_RAYCAST_DIR})
 target_link_libraries(tvr_raycast_tests PRIVATE tvr_ref Catch2::Catch2)
 
-# The whole datapath at P = 1 and P = 4 (MaxDimLog2 = 6: volumes up to 64^3 in the benches).
+# The whole datapath at P = 1 and P = 4 (MaxDimLog2 = 8: dims up to 256, as tvr_top).
 foreach(p 1 4)
   verilate(tvr_raycast_tests PREFIX Vtvr_raycaster_p${p} TOP_MODULE tvr_raycaster
     VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GLanes=${p} -GMemAddrW=24 -GMaxOutstanding=16
-                   -GMaxDimLog2=6
+                   -GMaxDimLog2=8
     SOURCES ${TVR_RAYCAST_RTL})
 endforeach()
 # Units on their own.
