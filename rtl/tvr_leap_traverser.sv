@@ -308,8 +308,7 @@ module tvr_leap_traverser #(
   logic        s2_static_empty_q;   // firsthit / average / composite: both bricks empty
   logic [7:0]  s2_mm_q;             // MIP: the larger max; MinIP: the smaller min
 
-  assign g_seg = '{kind: g_kind, s: g_s_q, n: g_n, bundle: g_bundle_q, i_lo: g_i_lo_q, j: g_j_q,
-                   alive: g_alive_q, last: g_last_q};
+  assign g_seg = {g_kind, g_s_q, g_n, g_bundle_q, g_i_lo_q, g_j_q, g_alive_q, g_last_q};
 
   logic g_dead;   // the generator's bundle is being aborted: emit nothing more for it
   assign g_dead   = abort && (g_bundle_q == w_bundle_q);

@@ -85,6 +85,33 @@ TEST_CASE("render: leaping, lanes and threads give identical images on a larger 
     check_invariance(vol, d);
 }
 
+TEST_CASE("render: MIP and MinIP leaping changes no pixel on phantoms at steep views", "[ref][image]") {
+  // Views where a lane moves into the other brick of its bundle during a leap (section 5:
+  // every lane against both bricks).
+  struct PhantomView {
+    const char* phantom;
+    double azimuth, elevation;
+  };
+  const PhantomView cases[] = {{"torus:40", 10, 75}, {"torus:40", 200, -60}, {"shepp-logan:48", 35, 20},
+                               {"shepp-logan:48", -120, -30}};
+  for (const PhantomView& c : cases) {
+    const Volume vol = make_phantom(c.phantom);
+    View view;
+    view_from_angles(c.azimuth, c.elevation, view);
+    view.viewport_w = view.viewport_h = 32;
+    for (Mode mode : kModes) {
+      for (uint32_t lanes : {1u, 2u, 4u, 8u}) {
+        const FrameConfig off = make_frame_config(vol, view, options(mode, lanes, false));
+        const FrameConfig on = make_frame_config(vol, view, options(mode, lanes, true));
+        FrameStats st_off, st_on;
+        INFO(c.phantom << " az " << c.azimuth << " el " << c.elevation << " mode " << int(mode) << " P " << lanes);
+        CHECK(same_bp(render_base_plane(on, vol, 1, st_on), render_base_plane(off, vol, 1, st_off)));
+        CHECK(st_on.leaps > 0);
+      }
+    }
+  }
+}
+
 TEST_CASE("render: axis-aligned MIP, MinIP and average equal the plain reductions", "[ref][image]") {
   const Volume vol = tvr_test::blob_volume(13, 17, 11, 5);
   const int n[3] = {13, 17, 11};

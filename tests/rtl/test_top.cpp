@@ -151,3 +151,26 @@ TEST_CASE("top: registers read back their written bits; LUT_ADDR advances; unmap
   CHECK(r.error_code == 0);
   CHECK(tvr_tb::count_differences(r.image, tvr::render_frame(cfg, vol, 1).image) == 0);
 }
+
+TEST_CASE("compare: the first differing pixel, the count and the diff image", "[rtl]") {
+  tvr::Image a;
+  a.w = 3;
+  a.h = 2;
+  a.rgba.assign(6, tvr::gray_rgba(10));
+  a.depth.assign(6, 5);
+  tvr::Image b = a;
+  CHECK_FALSE(tvr_tb::first_difference(a, b));
+  b.rgba[4] = tvr::gray_rgba(30);  // (1, 1): colour
+  b.depth[5] = 6;                  // (2, 1): depth only
+  const auto d = tvr_tb::first_difference(a, b);
+  REQUIRE(d);
+  CHECK(d->x == 1);
+  CHECK(d->y == 1);
+  CHECK(d->rtl_rgba == tvr::gray_rgba(10));
+  CHECK(d->ref_rgba == tvr::gray_rgba(30));
+  CHECK(tvr_tb::count_differences(a, b) == 2);
+  const tvr::Image diff = tvr_tb::diff_image(a, b);
+  CHECK(diff.rgba[0] == tvr::pack_rgba(0, 0, 0, 255));
+  CHECK(diff.rgba[4] == tvr::pack_rgba(80, 80, 80, 255));
+  CHECK(diff.rgba[5] == tvr::pack_rgba(255, 0, 255, 255));
+}

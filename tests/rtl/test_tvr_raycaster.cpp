@@ -69,14 +69,13 @@ std::string compare(const tvr::BasePlaneImage& rtl, const tvr::BasePlaneImage& r
 }
 
 template <typename Dut>
-void check(const Case& c, int lanes, int max_latency, double stall, uint32_t seed) {
-  const tvr::Volume vol = tvr::make_phantom(c.phantom);
+void check_volume(const tvr::Volume& vol, const Case& c, int lanes, int max_latency, double stall, uint32_t seed) {
   const tvr::FrameConfig cfg = make_config(vol, c, uint32_t(lanes));
   tvr::FrameStats stats;
   const tvr::BasePlaneImage ref = tvr::render_base_plane(cfg, vol, 1, stats);
   auto dut = std::make_unique<Dut>();
   const auto run = tvr_bench::run_raycaster(*dut, cfg, vol, lanes, max_latency, stall, seed);
-  INFO(c.phantom << " az " << c.azimuth << " el " << c.elevation << " " << mode_name(c.mode) << " leap "
+  INFO(vol.name << " az " << c.azimuth << " el " << c.elevation << " " << mode_name(c.mode) << " leap "
                  << c.leap << " P " << lanes << " latency " << max_latency << " stall " << stall << " k_axis "
                  << cfg.k_axis << " k_dir " << cfg.k_dir << " bp " << cfg.bp_w << "x" << cfg.bp_h);
   REQUIRE_FALSE(run.timed_out);
@@ -93,6 +92,34 @@ void check(const Case& c, int lanes, int max_latency, double stall, uint32_t see
   const bool stops = c.mode == tvr::Mode::FirstHit || c.mode == tvr::Mode::Composite;
   if (!c.leap && !stops) CHECK(run.samples == stats.samples);
   dut->final();
+}
+
+template <typename Dut>
+void check(const Case& c, int lanes, int max_latency, double stall, uint32_t seed) {
+  check_volume<Dut>(tvr::make_phantom(c.phantom), c, lanes, max_latency, stall, seed);
+}
+
+// A volume with one dim of 256 (32 bricks, register dim-1 = 255) and 8 along the others:
+// blobs on a dark background, so that bricks of every kind (empty, partly, full) occur.
+tvr::Volume long_volume(int axis) {
+  tvr::Volume vol;
+  vol.dims = {8, 8, 8};
+  vol.dims[size_t(axis)] = 256;
+  vol.name = "long" + std::to_string(axis);
+  vol.data.resize(vol.size());
+  for (int z = 0; z < vol.dims[2]; ++z)
+    for (int y = 0; y < vol.dims[1]; ++y)
+      for (int x = 0; x < vol.dims[0]; ++x) {
+        const int p[3] = {x, y, z};
+        const int u = p[axis], v = p[(axis + 1) % 3], w = p[(axis + 2) % 3];
+        const int dv = v - 4, dw = w - 3;
+        // blobs every 40 voxels along the long axis, their size and value varying with u
+        const int c = (u % 40) - 20, r2 = c * c + 4 * (dv * dv + dw * dw);
+        uint32_t val = r2 < 60 + (u % 7) * 10 ? 60 + uint32_t((u * 37) % 190) : uint32_t((u * 13 + v * 5 + w) % 9);
+        if (u >= 248) val = 200 + uint32_t(v + w);   // the last brick along the long axis
+        vol.data[size_t(x) + size_t(vol.dims[0]) * (size_t(y) + size_t(vol.dims[1]) * z)] = uint8_t(val);
+      }
+  return vol;
 }
 
 const tvr::Mode kModes[] = {tvr::Mode::FirstHit, tvr::Mode::Average, tvr::Mode::Mip, tvr::Mode::MinIp,
@@ -128,4 +155,22 @@ TEST_CASE("raycaster: larger phantoms and many views", "[rtl][image][slow]") {
   for (const char* ph : {"shepp-logan:48", "box:40", "torus:40"})
     for (auto m : kModes)
       for (auto& v : kViews) check<Vtvr_raycaster_p4>({ph, v[0], v[1], m, true}, 4, 12, 0.2, seed++);
+}
+
+TEST_CASE("raycaster: a dim of 256 (32 bricks) matches the reference in every mode along and across it", "[rtl][image]") {
+  // Views along the long axis (both directions) and across it, with slopes of both signs.
+  const double views[3][4][2] = {
+      {{90, 0}, {-90, 0}, {0, 0}, {30, 60}},       // x long: along +-x, along z, oblique
+      {{0, 90}, {0, -90}, {0, 0}, {-40, 25}},      // y long
+      {{0, 0}, {180, 0}, {90, 0}, {60, -30}}};     // z long
+  uint32_t seed = 200;
+  for (int axis = 0; axis < 3; ++axis) {
+    const tvr::Volume vol = long_volume(axis);
+    for (auto m : kModes)
+      for (auto& v : views[axis]) {
+        check_volume<Vtvr_raycaster_p4>(vol, {"long", v[0], v[1], m, true}, 4, 0, 0.0, seed++);
+      }
+    check_volume<Vtvr_raycaster_p1>(vol, {"long", 35, 20, tvr::Mode::Mip, true}, 1, 3, 0.1, seed++);
+    check_volume<Vtvr_raycaster_p4>(vol, {"long", -20, 40, tvr::Mode::Composite, false}, 4, 5, 0.2, seed++);
+  }
 }
