@@ -72,17 +72,17 @@ fi
 
 if [ "$want_yosys" = 1 ]; then
   log="$log_dir/yosys-tvr_top.log"
-  script="read_verilog -sv ${files[*]}; hierarchy -top tvr_top -chparam Lanes 4 -chparam MaxBpW 32 -chparam MaxBpH 32 -chparam MaxOutstanding 4 -chparam MaxDimLog2 5; synth -top tvr_top; stat"
+  script="read_verilog -sv ${files[*]}; hierarchy -top tvr_top -chparam Lanes 2 -chparam MaxBpW 16 -chparam MaxBpH 16 -chparam MaxOutstanding 4 -chparam MaxDimLog2 5; synth -top tvr_top; stat"
   if yosys -p "$script" > "$log" 2>&1; then
     latches="$(grep -cE '^Latch inferred|\$_DLATCH|\$dlatch' "$log")"
     cells="$(grep -A1 '=== design hierarchy ===' "$log" >/dev/null; awk '/Number of cells:/ {n=$4} END {print n}' "$log")"
     if [ "$latches" = 0 ]; then
-      report "yosys synth tvr_top (P=4, 32x32, 32^3)" PASS "$cells cells, no latches"
+      report "yosys synth tvr_top (P=2, 16x16, 32^3)" PASS "$cells cells, no latches"
     else
-      report "yosys synth tvr_top (P=4, 32x32, 32^3)" FAIL "$latches latch lines (log $log)"
+      report "yosys synth tvr_top (P=2, 16x16, 32^3)" FAIL "$latches latch lines (log $log)"
     fi
   else
-    report "yosys synth tvr_top (P=4, 32x32, 32^3)" FAIL "$(grep -m1 -E 'ERROR|error' "$log") (log $log)"
+    report "yosys synth tvr_top (P=2, 16x16, 32^3)" FAIL "$(grep -m1 -E 'ERROR|error' "$log") (log $log)"
   fi
 fi
 

@@ -16,7 +16,9 @@ endforeach()
 add_test(NAME lint/verilator COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint.sh --verilator
          --log-dir ${CMAKE_BINARY_DIR}/lint)
 add_test(NAME lint/yosys COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint.sh --yosys --log-dir ${CMAKE_BINARY_DIR}/lint)
-set_tests_properties(lint/verilator lint/yosys PROPERTIES LABELS "rtl;lint" TIMEOUT 1200)
+set_tests_properties(lint/verilator PROPERTIES LABELS "rtl;lint" TIMEOUT 1200)
+# A generic synthesis of the whole core takes minutes: [slow].
+set_tests_properties(lint/yosys PROPERTIES LABELS "rtl;lint;slow" TIMEOUT 3600)
 
 get_property(_sim GLOBAL PROPERTY TVR_SIM_AVAILABLE)
 if(NOT _sim)
