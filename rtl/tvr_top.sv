@@ -14,7 +14,7 @@ module tvr_top #(
   parameter int unsigned MemAddrW       = 24,   // per-bank word address
   parameter int unsigned MaxBpW         = 512,
   parameter int unsigned MaxBpH         = 512,
-  parameter int unsigned MaxOutstanding = 16,   // memory requests in flight per bank
+  parameter int unsigned MaxOutstanding = 32,   // memory requests in flight per bank
   parameter int unsigned MaxDimLog2     = 8     // volume dims up to 2^MaxDimLog2 (brick map size)
 ) (
   input  logic        clk_i,
