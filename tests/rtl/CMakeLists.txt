@@ -1,7 +1,7 @@
 # RTL tests: the unit benches of each part (units_*.cmake, when present), the core-level
 # tests of tvr_top (registers, errors) and the whole-frame image tests (tests/image/) through
 # the testbench library tvr_sim, and the lint checks of scripts/lint.sh.
-option(TVR_BOARD_TESTS "Build the board-level benches (tests/rtl/units_board.cmake)" OFF)
+option(TVR_BOARD_TESTS "Build the board-level benches (tests/rtl/units_board.cmake)" ON)
 set(_tvr_units units_raycast units_shade)
 if(TVR_BOARD_TESTS)
   list(APPEND _tvr_units units_board)

@@ -1,5 +1,5 @@
 # Benches of the board-level RTL (rtl/board/): the AXI4 read master against an AXI memory
-# model, and (once the core is in) a whole frame loaded and read back over the modelled UART.
+# model, and a whole frame loaded, rendered and read back over the modelled UART (tvr_board_core).
 # Included by tests/rtl/CMakeLists.txt. Executable: tvr_board_tests (ctest prefix "rtl/").
 set(TVR_BOARD_RTL ${CMAKE_SOURCE_DIR}/rtl/board)
 
@@ -23,19 +23,29 @@ foreach(cfg "axi_p1_d32_b1;1;32;1;2" "axi_p4_d64_b4;4;64;4;4" "axi_p8_d128_b2;8;
                    -GMaxBursts=${maxb} -GQueueDepth=16)
 endforeach()
 
-# The UART bridge bench needs the whole core (rtl/rtl.f, complete: tb/ says so with
-# TVR_SIM_AVAILABLE) and the reference library.
-get_property(_board_sim GLOBAL PROPERTY TVR_SIM_AVAILABLE)
-get_property(_board_core_sources GLOBAL PROPERTY TVR_RTL_SOURCES)
-if(_board_sim AND TARGET tvr_ref)
-  file(STRINGS ${TVR_BOARD_RTL}/board.f _board_lines)
-  set(_board_sources "")
-  foreach(_line IN LISTS _board_lines)
+# The UART bridge bench needs the whole core (tb/ says it is complete with TVR_SIM_AVAILABLE)
+# and the reference library. Its files are read here from rtl/rtl.f and rtl/board/board.f
+# (entries relative to their file), so the model never depends on another directory's state.
+function(tvr_board_read_filelist _out _flist)
+  get_filename_component(_dir ${_flist} DIRECTORY)
+  file(STRINGS ${_flist} _lines)
+  set(_files "")
+  foreach(_line IN LISTS _lines)
+    string(REGEX REPLACE "//.*" "" _line "${_line}")
     string(STRIP "${_line}" _line)
-    if(NOT _line STREQUAL "" AND NOT _line MATCHES "^//")
-      list(APPEND _board_sources ${TVR_BOARD_RTL}/${_line})
+    if(NOT _line STREQUAL "")
+      list(APPEND _files ${_dir}/${_line})
     endif()
   endforeach()
+  set(${_out} ${_files} PARENT_SCOPE)
+endfunction()
+
+get_property(_board_sim GLOBAL PROPERTY TVR_SIM_AVAILABLE)
+if(_board_sim AND TARGET tvr_ref)
+  tvr_board_read_filelist(_board_core_sources ${CMAKE_SOURCE_DIR}/rtl/rtl.f)
+  tvr_board_read_filelist(_board_sources ${TVR_BOARD_RTL}/board.f)
+  set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${TVR_BOARD_RTL}/board.f)
   target_sources(tvr_board_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/test_uart_bridge.cpp)
   target_link_libraries(tvr_board_tests PRIVATE tvr_ref)
   verilate(tvr_board_tests PREFIX Vboard_core TOP_MODULE tvr_board_core
