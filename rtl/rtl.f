@@ -1,5 +1,7 @@
 // rtl.f: every file of the tvr core in compile order (paths relative to this file: verilator -F).
 // Read by scripts/lint.sh, tb/CMakeLists.txt (verilate) and Yosys. Waivers: rtl/tvr.vlt.
+// By hand, from the repository root: verilator --lint-only -Wall rtl/tvr.vlt -F rtl/rtl.f --top-module tvr_top
+// (with -f instead of -F, add -y rtl so the names resolve).
 tvr_pkg.sv
 // shared handshake cells
 tvr_fifo.sv
