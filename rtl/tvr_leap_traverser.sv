@@ -1,6 +1,7 @@
 // tvr_leap_traverser: walks each bundle of P rays along the ray template, leaping empty bricks
-//   (ref/README.md sections 4-5). Holds the template RAMs tpl_a/tpl_b (256 x 10), the crossing
-//   tables cross_a/cross_b (257 x 9, written by tvr_template_gen), the brick map (written by
+//   (ref/README.md sections 4-5). Holds the template RAMs tpl_a/tpl_b (Steps x 10), the crossing
+//   tables cross_a/cross_b (Steps + 1 x 9, written by tvr_template_gen; Steps = 2^MaxDimLog2,
+//   the longest ray), the brick map (written by
 //   tvr_brick_scan, read synchronously) and the prefix count pc[257] of TF alpha > 0 (built by
 //   prep_i from the alpha bits of the TF LUT writes, 257 cycles).
 //   in : bundle (i_lo, j, alive lanes, last) from tvr_ray_dispatch, valid/ready
@@ -74,40 +75,51 @@ module tvr_leap_traverser #(
   localparam int unsigned LB = BrickLog2;
   localparam int unsigned BmDepth = 1 << BmAddrW;
   localparam int unsigned OutW = tvr_pkg::RayBeatW + 2 * Lanes;
+  // A ray has at most Steps steps and |offset| <= Steps - 1, so the crossing entries above
+  // Steps all equal cross[Steps] = Nk: reads clamp to Steps, writes above it are dropped.
+  localparam int unsigned Steps = 1 << MaxDimLog2;
+  localparam int unsigned StepW = MaxDimLog2;
+  localparam int unsigned CrossW = MaxDimLog2 + 1;   // crossing-table address: 0 .. Steps
 
   // ---------------------------------------------------------------- tables
   // Template and crossing tables are small and read asynchronously; each reader has its own
   // copy (generator, walker; set-up in / out), all written by the same ports.
-  logic [9:0]  tpl_a_g_q [256];   // generator
-  logic [9:0]  tpl_b_g_q [256];
-  logic [9:0]  tpl_a_w_q [256];   // walker
-  logic [9:0]  tpl_b_w_q [256];
-  logic [8:0]  cross_a_g_q [257]; // generator: brick boundaries
-  logic [8:0]  cross_b_g_q [257];
-  logic [8:0]  cross_a_i_q [257]; // set-up: s_in
-  logic [8:0]  cross_b_i_q [257];
-  logic [8:0]  cross_a_o_q [257]; // set-up: s_out
-  logic [8:0]  cross_b_o_q [257];
+  logic [9:0]  tpl_a_g_q [Steps];       // generator
+  logic [9:0]  tpl_b_g_q [Steps];
+  logic [9:0]  tpl_a_w_q [Steps];       // walker
+  logic [9:0]  tpl_b_w_q [Steps];
+  logic [8:0]  cross_a_g_q [Steps + 1]; // generator: brick boundaries
+  logic [8:0]  cross_b_g_q [Steps + 1];
+  logic [8:0]  cross_a_i_q [Steps + 1]; // set-up: s_in
+  logic [8:0]  cross_b_i_q [Steps + 1];
+  logic [8:0]  cross_a_o_q [Steps + 1]; // set-up: s_out
+  logic [8:0]  cross_b_o_q [Steps + 1];
   logic [15:0] bm_q [BmDepth];    // brick map {max, min} at {bz, by, bx}, read synchronously
   logic [8:0]  pc_q [257];
   logic [255:0] alpha_nz_q;
 
+  // Template writes come for s < Nk <= Steps only; crossing writes are kept up to Steps.
+  logic [StepW-1:0] tpl_waddr;
+  logic             cross_a_keep, cross_b_keep;
+  assign tpl_waddr    = tpl_addr_i[StepW-1:0];
+  assign cross_a_keep = cross_a_addr_i <= 9'(Steps);
+  assign cross_b_keep = cross_b_addr_i <= 9'(Steps);
   always_ff @(posedge clk_i) begin
     if (tpl_we_i) begin
-      tpl_a_g_q[tpl_addr_i] <= tpl_a_i;
-      tpl_b_g_q[tpl_addr_i] <= tpl_b_i;
-      tpl_a_w_q[tpl_addr_i] <= tpl_a_i;
-      tpl_b_w_q[tpl_addr_i] <= tpl_b_i;
+      tpl_a_g_q[tpl_waddr] <= tpl_a_i;
+      tpl_b_g_q[tpl_waddr] <= tpl_b_i;
+      tpl_a_w_q[tpl_waddr] <= tpl_a_i;
+      tpl_b_w_q[tpl_waddr] <= tpl_b_i;
     end
-    if (cross_a_we_i) begin
-      cross_a_g_q[cross_a_addr_i] <= cross_data_i;
-      cross_a_i_q[cross_a_addr_i] <= cross_data_i;
-      cross_a_o_q[cross_a_addr_i] <= cross_data_i;
+    if (cross_a_we_i && cross_a_keep) begin
+      cross_a_g_q[cross_a_addr_i[CrossW-1:0]] <= cross_data_i;
+      cross_a_i_q[cross_a_addr_i[CrossW-1:0]] <= cross_data_i;
+      cross_a_o_q[cross_a_addr_i[CrossW-1:0]] <= cross_data_i;
     end
-    if (cross_b_we_i) begin
-      cross_b_g_q[cross_b_addr_i] <= cross_data_i;
-      cross_b_i_q[cross_b_addr_i] <= cross_data_i;
-      cross_b_o_q[cross_b_addr_i] <= cross_data_i;
+    if (cross_b_we_i && cross_b_keep) begin
+      cross_b_g_q[cross_b_addr_i[CrossW-1:0]] <= cross_data_i;
+      cross_b_i_q[cross_b_addr_i[CrossW-1:0]] <= cross_data_i;
+      cross_b_o_q[cross_b_addr_i[CrossW-1:0]] <= cross_data_i;
     end
     if (bm_we_i) bm_q[bm_addr_i] <= bm_data_i;
   end
@@ -164,11 +176,11 @@ module tvr_leap_traverser #(
   assign na_s = $signed({5'd0, na});
   assign nb_s = $signed({5'd0, nb});
 
-  // clamp(t, 0, 256)
-  function automatic logic [8:0] clamp256(input logic signed [13:0] t);
-    if (t < 0) clamp256 = 9'd0;
-    else if (t > 14'sd256) clamp256 = 9'd256;
-    else clamp256 = t[8:0];
+  // clamp(t, 0, 256) of the spec, as a crossing-table address: clamp(t, 0, Steps).
+  function automatic logic [CrossW-1:0] clamp256(input logic signed [13:0] t);
+    if (t < 0) clamp256 = '0;
+    else if (t > 14'(Steps)) clamp256 = CrossW'(Steps);
+    else clamp256 = t[CrossW-1:0];
   endfunction
 
   function automatic logic [8:0] min9(input logic [8:0] x, input logic [8:0] y);
@@ -235,9 +247,9 @@ module tvr_leap_traverser #(
   assign g_i_lo = 14'(g_i_lo_q);
   assign g_i_hi = 14'(g_i_lo_q) + 14'(Lanes - 1);
   assign g_jj   = 14'(g_j_q);
-  assign g_a_lo = g_i_lo + 14'($signed(tpl_a_g_q[g_s_q[7:0]]));
+  assign g_a_lo = g_i_lo + 14'($signed(tpl_a_g_q[g_s_q[StepW-1:0]]));
   assign g_a_hi = g_a_lo + 14'(Lanes - 1);
-  assign g_b    = g_jj + 14'($signed(tpl_b_g_q[g_s_q[7:0]]));
+  assign g_b    = g_jj + 14'($signed(tpl_b_g_q[g_s_q[StepW-1:0]]));
   assign g_k    = cfg_i.k_dir ? nk - 9'd1 - g_s_q : g_s_q;
 
   logic g_all_in, g_at_end;
@@ -431,8 +443,8 @@ module tvr_leap_traverser #(
 
   logic signed [13:0] w_a_lo;
   logic [8:0]         w_b, w_k;
-  assign w_a_lo = 14'(s2_q.i_lo) + 14'($signed(tpl_a_w_q[w_s[7:0]]));
-  assign w_b    = 9'(14'(s2_q.j) + 14'($signed(tpl_b_w_q[w_s[7:0]])));
+  assign w_a_lo = 14'(s2_q.i_lo) + 14'($signed(tpl_a_w_q[w_s[StepW-1:0]]));
+  assign w_b    = 9'(14'(s2_q.j) + 14'($signed(tpl_b_w_q[w_s[StepW-1:0]])));
   assign w_k    = cfg_i.k_dir ? nk - 9'd1 - w_s : w_s;
 
   logic fb_match;
@@ -547,5 +559,5 @@ module tvr_leap_traverser #(
   assign evt_early_term_o = abort;
 
   logic unused;
-  assign unused = ^{cfg_i, lut_wr_i, g_a_hi[13:12], g_b[13:9], w_a_lo[13:11], nb_s_end_q};
+  assign unused = ^{cfg_i, lut_wr_i, g_a_hi[13:12], g_b[13:9], w_a_lo[13:11], nb_s_end_q, tpl_addr_i, cross_a_addr_i, cross_b_addr_i};
 endmodule

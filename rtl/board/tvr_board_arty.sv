@@ -8,6 +8,7 @@ module tvr_board_arty #(
   parameter int unsigned MaxBpW   = 128,
   parameter int unsigned MaxBpH   = 128,
   parameter int unsigned VolDepth = 16384,   // P * VolDepth voxels: 64^3 at P = 4
+  parameter int unsigned MaxDimLog2 = 8,       // volume dims: up to 256 per axis, as tvr_top
   parameter int unsigned Baud     = 1_000_000
 ) (
   input  logic       CLK100MHZ,
@@ -39,7 +40,7 @@ module tvr_board_arty #(
   logic irq, rx_busy, tx_busy;
   tvr_board_core #(
     .Lanes(Lanes), .MemAddrW(16), .MaxBpW(MaxBpW), .MaxBpH(MaxBpH), .MaxOutstanding(4),
-    .VolDepth(VolDepth), .VolLatency(2), .ClksPerBit(ClkHz / Baud)
+    .MaxDimLog2(MaxDimLog2), .VolDepth(VolDepth), .VolLatency(2), .ClksPerBit(ClkHz / Baud)
   ) u_system (
     .clk_i(clk), .rst_ni(rst_n), .uart_rx_i(uart_txd_in), .uart_tx_o(uart_rxd_out),
     .irq_o(irq), .rx_busy_o(rx_busy), .tx_busy_o(tx_busy)

@@ -8,6 +8,7 @@ module tvr_board_icebreaker #(
   parameter int unsigned MaxBpW   = 32,
   parameter int unsigned MaxBpH   = 32,
   parameter int unsigned VolDepth = 4096,
+  parameter int unsigned MaxDimLog2 = 5,       // volume dims: 32^3 at most
   parameter int unsigned Baud     = 1_000_000
 ) (
   input  logic CLK,      // 12 MHz
@@ -42,7 +43,7 @@ module tvr_board_icebreaker #(
   logic irq, rx_busy, tx_busy;
   tvr_board_core #(
     .Lanes(Lanes), .MemAddrW(16), .MaxBpW(MaxBpW), .MaxBpH(MaxBpH), .MaxOutstanding(4),
-    .VolDepth(VolDepth), .VolLatency(1), .ClksPerBit(ClkHz / Baud)
+    .MaxDimLog2(MaxDimLog2), .VolDepth(VolDepth), .VolLatency(1), .ClksPerBit(ClkHz / Baud)
   ) u_system (
     .clk_i(clk), .rst_ni(rst_n), .uart_rx_i(RX), .uart_tx_o(TX),
     .irq_o(irq), .rx_busy_o(rx_busy), .tx_busy_o(tx_busy)
