@@ -12,6 +12,7 @@ tvr_ray_dispatch.sv
 tvr_brick_scan.sv
 tvr_leap_traverser.sv
 tvr_addr_unit.sv
+tvr_div_pipe.sv
 tvr_compositor.sv
 tvr_raycaster.sv
 // shading, warp, slice

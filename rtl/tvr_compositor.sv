@@ -1,15 +1,26 @@
 // tvr_compositor: the five ray operators for the P lanes of a bundle (ref/README.md section 7):
 //   firsthit, average, mip, minip, composite (front to back, early termination), fed in order
 //   of s with SAMPLE and LEAP beats from tvr_addr_unit. Each lane has its own copy of the TF
-//   (256 x 32, written from the TF LUT writes). An END beat moves the lane state into an output
-//   bank and clears the lanes; the output bank serialises the alive lanes (0 .. live-1) into
-//   base-plane pixels, one per cycle, while the next bundle already composites.
-//   Throughput: one beat per cycle; END waits only while the previous bundle's pixels drain.
-//   fb_*: lane state of bundle number fb_bundle_o for tvr_leap_traverser.
+//   (256 x 32, written from the TF LUT writes, read synchronously: block RAM).
+//   Input stage: the beat, masks and voxels are registered while the TF entries are read;
+//   the lane update then uses the registered entries (composite: A and done at once, the
+//   colour term (w * q(c)) >> 8 one cycle later from the registered w). An END beat moves the
+//   lane state into an output bank and clears the lanes; the bank serialises the alive lanes
+//   (0 .. live-1), one per cycle, into the pixel pipeline while the next bundle composites:
+//   M bank mux -> F1 X*255, gray, depth -> F2 to8 rounding, rgba -> tvr_div_pipe (average:
+//   mean88 = num / count, 16 / DivStageBits stages) -> output register (bp_valid_o, bp_pixel_o).
+//   Latency: the first pixel of a bundle is at bp_valid_o 8 cycles after its END enters the
+//   lane update (4 divider stages); then one pixel per cycle. valid/ready: every stage holds
+//   while the output stalls.
+//   Throughput: one beat per cycle; END waits only while the bank still has pixels to send.
+//   fb_*: lane state of bundle number fb_bundle_o for tvr_leap_traverser (it follows the beats
+//   accepted at in_* by two cycles; ref/README.md section 5 allows stale feedback).
+//   frame_done_o pulses the cycle after the frame's last pixel is accepted at bp_*.
 //   Mirrors tvr::Compositor in ref/.
 module tvr_compositor #(
   parameter int unsigned Lanes   = 4,
-  parameter int unsigned BundleW = 19
+  parameter int unsigned BundleW = 19,
+  parameter int unsigned DivStageBits = 4   // divider iterations per stage (tvr_div_pipe)
 ) (
   input  logic                 clk_i,
   input  logic                 rst_ni,
@@ -48,27 +59,54 @@ module tvr_compositor #(
   endfunction
 
   logic [Lanes*LaneW-1:0] lane_q, lane_d;
+  logic [Lanes*LaneW-1:0] lane_cur;    // lane_q with the pending composite colour added
   logic [Lanes*32-1:0]    tf_e;        // each lane's TF entry at its voxel
   logic [BundleW-1:0]     bundle_q;
 
+  // ---------------------------------------------------------------- input stage
+  // Holds one beat while its TF entries are read; the lane update takes it unless it is an
+  // END and the output bank is still busy.
+  logic                  s0_valid_q;
+  tvr_pkg::ray_beat_t    s0_beat_q;
+  logic [Lanes-1:0]      s0_mask_q, s0_alive_q;
+  logic [Lanes*8-1:0]    s0_voxels_q;
   logic is_sample, is_leap, is_end;
-  assign is_sample = in_beat_i.kind == tvr_pkg::BeatSample;
-  assign is_leap   = in_beat_i.kind == tvr_pkg::BeatLeap;
-  assign is_end    = in_beat_i.kind == tvr_pkg::BeatEnd;
+  assign is_sample = s0_beat_q.kind == tvr_pkg::BeatSample;
+  assign is_leap   = s0_beat_q.kind == tvr_pkg::BeatLeap;
+  assign is_end    = s0_beat_q.kind == tvr_pkg::BeatEnd;
 
-  logic out_busy_q, in_fire;
-  assign in_ready_o = !(is_end && out_busy_q);
+  logic out_busy_q, in_fire, s0_fire;
+  assign s0_fire    = s0_valid_q && !(is_end && out_busy_q);
+  assign in_ready_o = !s0_valid_q || s0_fire;
   assign in_fire    = in_valid_i && in_ready_o;
 
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) s0_valid_q <= 1'b0;
+    else if (in_ready_o) s0_valid_q <= in_valid_i;
+  end
+  always_ff @(posedge clk_i) begin
+    if (in_fire) begin
+      s0_beat_q   <= in_beat_i;
+      s0_mask_q   <= in_mask_i;
+      s0_alive_q  <= in_alive_i;
+      s0_voxels_q <= in_voxels_i;
+    end
+  end
+
   // ---------------------------------------------------------------- TF copies
+  // Registered read with enable in_fire: the entry stays with its beat while the stage holds.
   logic tf_we;
   assign tf_we = lut_wr_i.we && lut_wr_i.sel == tvr_pkg::LutTf && lut_wr_i.idx[9:8] == 2'd0;
   for (genvar l = 0; l < Lanes; l++) begin : g_tf
     logic [31:0] tf_q [256];
+    logic [31:0] tf_rd_q;
     always_ff @(posedge clk_i) begin
       if (tf_we) tf_q[lut_wr_i.idx[7:0]] <= lut_wr_i.data;
     end
-    assign tf_e[l*32 +: 32] = tf_q[in_voxels_i[l*8 +: 8]];
+    always_ff @(posedge clk_i) begin
+      if (in_fire) tf_rd_q <= tf_q[in_voxels_i[l*8 +: 8]];
+    end
+    assign tf_e[l*32 +: 32] = tf_rd_q;
   end
 
   // ---------------------------------------------------------------- lane update
@@ -108,23 +146,52 @@ module tvr_compositor #(
     logic [7:0]  v, alpha;
     logic [31:0] e;
     logic [16:0] t, w, cr, cg, cb, acc_a_next;
+    logic [16:0] f_acc_r, f_acc_g, f_acc_b;
     logic        set_pos;
     assign {c_done, c_seen, c_hit, c_value, c_max, c_min, c_sum, c_count, c_acc_a, c_acc_r, c_acc_g, c_acc_b, c_depth, c_hit_a, c_hit_b, c_hit_k} = lane_q[l*LaneW +: LaneW];
-    assign v     = in_voxels_i[l*8 +: 8];
+    assign v     = s0_voxels_q[l*8 +: 8];
     assign e     = tf_e[l*32 +: 32];
     assign alpha = e[31:24];
     assign t     = 17'h10000 - c_acc_a;
     // products <= 2^24: T, w <= 2^16 and q <= 2^8
     assign w  = 17'(({8'd0, t} * {16'd0, q8(alpha)}) >> 8);
-    assign cr = 17'(({8'd0, w} * {16'd0, q8(e[7:0])}) >> 8);
-    assign cg = 17'(({8'd0, w} * {16'd0, q8(e[15:8])}) >> 8);
-    assign cb = 17'(({8'd0, w} * {16'd0, q8(e[23:16])}) >> 8);
     assign acc_a_next = c_acc_a + w;
+
+    // Composite colour one cycle late: a sample's w and TF colour are registered and
+    // C_c += (w * q(c)) >> 8 is added in the next cycle (A and done are needed at once, C not).
+    // f_acc_*: C with that pending term, the lane's true colour.
+    logic        pend_d, pend_q;
+    logic [16:0] pend_w_q;
+    logic [23:0] pend_rgb_q;
+    assign pend_d = s0_fire && is_sample && s0_mask_q[l] && !c_done &&
+                    cfg_i.mode == tvr_pkg::ModeComposite;
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) pend_q <= 1'b0;
+      else pend_q <= pend_d && !frame_start_i;
+    end
+    always_ff @(posedge clk_i) begin
+      if (pend_d) begin
+        pend_w_q   <= w;
+        pend_rgb_q <= e[23:0];
+      end
+    end
+    assign cr = 17'(({8'd0, pend_w_q} * {16'd0, q8(pend_rgb_q[7:0])}) >> 8);
+    assign cg = 17'(({8'd0, pend_w_q} * {16'd0, q8(pend_rgb_q[15:8])}) >> 8);
+    assign cb = 17'(({8'd0, pend_w_q} * {16'd0, q8(pend_rgb_q[23:16])}) >> 8);
+    assign f_acc_r = pend_q ? c_acc_r + cr : c_acc_r;
+    assign f_acc_g = pend_q ? c_acc_g + cg : c_acc_g;
+    assign f_acc_b = pend_q ? c_acc_b + cb : c_acc_b;
+    assign lane_cur[l*LaneW +: LaneW] = {c_done, c_seen, c_hit, c_value, c_max, c_min, c_sum,
+                                         c_count, c_acc_a, f_acc_r, f_acc_g, f_acc_b, c_depth,
+                                         c_hit_a, c_hit_b, c_hit_k};
 
     always_comb begin
       {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k} = {c_done, c_seen, c_hit, c_value, c_max, c_min, c_sum, c_count, c_acc_a, c_acc_r, c_acc_g, c_acc_b, c_depth, c_hit_a, c_hit_b, c_hit_k};
+      n_acc_r = f_acc_r;
+      n_acc_g = f_acc_g;
+      n_acc_b = f_acc_b;
       set_pos = 1'b0;
-      if (in_fire && is_sample && in_mask_i[l] && !c_done) begin
+      if (s0_fire && is_sample && s0_mask_q[l] && !c_done) begin
         unique case (cfg_i.mode)
           tvr_pkg::ModeFirstHit: if (v >= cfg_i.threshold) begin
             n_value = v;
@@ -148,9 +215,6 @@ module tvr_compositor #(
           end
           tvr_pkg::ModeComposite: begin
             set_pos  = (alpha != 8'd0) && !c_hit;
-            n_acc_r = c_acc_r + cr;
-            n_acc_g = c_acc_g + cg;
-            n_acc_b = c_acc_b + cb;
             n_acc_a = acc_a_next;
             if (acc_a_next >= cfg_i.opacity_limit) n_done = 1'b1;
           end
@@ -158,16 +222,16 @@ module tvr_compositor #(
         endcase
         if (set_pos) begin
           n_hit   = 1'b1;
-          n_depth = in_beat_i.s;
-          n_hit_a = 9'(in_beat_i.a + $signed(11'(l)));
-          n_hit_b = in_beat_i.b;
-          n_hit_k = in_beat_i.k;
+          n_depth = s0_beat_q.s;
+          n_hit_a = 9'(s0_beat_q.a + $signed(11'(l)));
+          n_hit_b = s0_beat_q.b;
+          n_hit_k = s0_beat_q.k;
         end
-      end else if (in_fire && is_leap && in_mask_i[l] && !c_done) begin
-        if (cfg_i.mode == tvr_pkg::ModeAverage) n_count = c_count + in_beat_i.n;
+      end else if (s0_fire && is_leap && s0_mask_q[l] && !c_done) begin
+        if (cfg_i.mode == tvr_pkg::ModeAverage) n_count = c_count + s0_beat_q.n;
         if (cfg_i.mode == tvr_pkg::ModeMinIp)   n_seen  = 1'b1;
       end
-      if (in_fire && is_end)
+      if (s0_fire && is_end)
         {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k} = LaneReset;
     end
     assign lane_d[l*LaneW +: LaneW] = {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k};
@@ -183,7 +247,7 @@ module tvr_compositor #(
       lane_q   <= {Lanes{LaneReset}};
     end else begin
       if (frame_start_i) bundle_q <= '0;
-      else if (in_fire && is_end) bundle_q <= bundle_q + 1'b1;
+      else if (s0_fire && is_end) bundle_q <= bundle_q + 1'b1;
       lane_q <= frame_start_i ? {Lanes{LaneReset}} : lane_d;
     end
   end
@@ -194,9 +258,10 @@ module tvr_compositor #(
   logic             bank_last_q;
   logic [IdxW-1:0]  idx_q;
 
-  logic bp_fire, bank_last_pixel;
-  assign bp_valid_o = out_busy_q;
-  assign bp_fire    = bp_valid_o && bp_ready_i;
+  // Pixel pipeline: all stages before the divider move while the divider takes a pixel
+  // (pre_adv); the output register moves while it is empty or accepted (out_adv).
+  logic pre_adv, out_adv, bank_emit, bank_last_pixel;
+  assign bank_emit       = out_busy_q && pre_adv;
   assign bank_last_pixel = (32'(idx_q) == Lanes - 1) || !bank_alive_q[IdxW'(32'(idx_q) + 1)];
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -205,78 +270,178 @@ module tvr_compositor #(
       idx_q        <= '0;
       bank_alive_q <= '0;
       bank_last_q  <= 1'b0;
-      frame_done_o <= 1'b0;
     end else begin
-      frame_done_o <= 1'b0;
-      if (in_fire && is_end) begin
+      if (s0_fire && is_end) begin
         out_busy_q   <= 1'b1;
         idx_q        <= '0;
-        bank_alive_q <= in_alive_i;
-        bank_last_q  <= in_beat_i.last;
-      end else if (bp_fire) begin
-        if (bank_last_pixel) begin
-          out_busy_q   <= 1'b0;
-          frame_done_o <= bank_last_q;
-        end
+        bank_alive_q <= s0_alive_q;
+        bank_last_q  <= s0_beat_q.last;
+      end else if (bank_emit) begin
+        if (bank_last_pixel) out_busy_q <= 1'b0;
         idx_q <= idx_q + 1'b1;
       end
     end
   end
   always_ff @(posedge clk_i) begin
-    if (in_fire && is_end) begin
-      bank_q <= lane_q;
+    if (s0_fire && is_end) begin
+      bank_q <= lane_cur;
     end
   end
 
-  // Pixel of the bank's lane idx_q.
-  function automatic logic [7:0] to8(input logic [16:0] x);
-    logic [23:0] m;   // <= 65536 * 255 + 32768 < 2^24, so the min with 255 is implied
-    m = {7'd0, x} * 24'd255 + 24'd32768;
-    to8 = 8'(m >> 16);
+  // ---- stage M: the bank's lane idx_q (P:1 mux), and whether it is the frame's last pixel.
+  logic m_valid_q, m_last_q;
+  logic m_done;
+  logic m_seen;
+  logic m_hit;
+  logic [7:0] m_value;
+  logic [7:0] m_max;
+  logic [7:0] m_min;
+  logic [15:0] m_sum;
+  logic [8:0] m_count;
+  logic [16:0] m_acc_a;
+  logic [16:0] m_acc_r;
+  logic [16:0] m_acc_g;
+  logic [16:0] m_acc_b;
+  logic [8:0] m_depth;
+  logic [8:0] m_hit_a;
+  logic [8:0] m_hit_b;
+  logic [8:0] m_hit_k;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) m_valid_q <= 1'b0;
+    else if (pre_adv) m_valid_q <= out_busy_q;
+  end
+  always_ff @(posedge clk_i) begin
+    if (bank_emit) begin
+      m_last_q <= bank_last_q && bank_last_pixel;
+      {m_done, m_seen, m_hit, m_value, m_max, m_min, m_sum, m_count, m_acc_a, m_acc_r, m_acc_g,
+       m_acc_b, m_depth, m_hit_a, m_hit_b, m_hit_k} <= bank_q[32'(idx_q)*LaneW +: LaneW];
+    end
+  end
+
+  // ---- stage F1: X * 255 of the four composite channels, gray of the non-average modes,
+  // depth, and the average's num = sum*256 + count/2 (count/2 < 256: a concatenation).
+  logic        f1_valid_q, f1_last_q;
+  logic [8:0]  f1_y_a, f1_y_r, f1_y_g, f1_y_b;   // (X * 255)[23:15]; X * 255 < 2^24
+  logic [7:0]  f1_gray;
+  logic [15:0] f1_depth;
+  logic [8:0]  f1_hit_a, f1_hit_b, f1_hit_k;
+  logic [23:0] f1_num;
+  logic [8:0]  f1_den;
+
+  function automatic logic [24:0] times255(input logic [16:0] x);
+    times255 = {x, 8'd0} - {8'd0, x};
+  endfunction
+  logic [24:0] m_y_a, m_y_r, m_y_g, m_y_b;
+  assign m_y_a = times255(m_acc_a);
+  assign m_y_r = times255(m_acc_r);
+  assign m_y_g = times255(m_acc_g);
+  assign m_y_b = times255(m_acc_b);
+
+  logic [7:0] m_gray;
+  always_comb begin
+    unique case (cfg_i.mode)
+      tvr_pkg::ModeFirstHit: m_gray = m_value;
+      tvr_pkg::ModeMip:      m_gray = m_max;
+      tvr_pkg::ModeMinIp:    m_gray = m_seen ? m_min : 8'd0;
+      default:               m_gray = 8'd0;
+    endcase
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) f1_valid_q <= 1'b0;
+    else if (pre_adv) f1_valid_q <= m_valid_q;
+  end
+  always_ff @(posedge clk_i) begin
+    if (pre_adv && m_valid_q) begin
+      f1_last_q <= m_last_q;
+      f1_y_a    <= m_y_a[23:15];
+      f1_y_r    <= m_y_r[23:15];
+      f1_y_g    <= m_y_g[23:15];
+      f1_y_b    <= m_y_b[23:15];
+      f1_gray   <= m_gray;
+      f1_depth  <= (m_hit && cfg_i.mode != tvr_pkg::ModeAverage) ? {7'd0, m_depth} : 16'hFFFF;
+      f1_hit_a  <= m_hit_a;
+      f1_hit_b  <= m_hit_b;
+      f1_hit_k  <= m_hit_k;
+      f1_num    <= {m_sum, m_count[8:1]};
+      f1_den    <= m_count;
+    end
+  end
+
+  // ---- stage F2: to8(X) = min(255, (X*255 + 32768) >> 16) (the min is implied: < 255.5),
+  // rgba of every mode but average (its gray comes out of the divider).
+  function automatic logic [7:0] round8(input logic [8:0] y_hi);   // y_hi = y[23:15]
+    round8 = 8'(({1'b0, y_hi} + 10'd1) >> 1);   // (y + 32768) >> 16, y_hi <= 510
   endfunction
 
-  logic o_done;
-  logic o_seen;
-  logic o_hit;
-  logic [7:0] o_value;
-  logic [7:0] o_max;
-  logic [7:0] o_min;
-  logic [15:0] o_sum;
-  logic [8:0] o_count;
-  logic [16:0] o_acc_a;
-  logic [16:0] o_acc_r;
-  logic [16:0] o_acc_g;
-  logic [16:0] o_acc_b;
-  logic [8:0] o_depth;
-  logic [8:0] o_hit_a;
-  logic [8:0] o_hit_b;
-  logic [8:0] o_hit_k;
-  assign {o_done, o_seen, o_hit, o_value, o_max, o_min, o_sum, o_count, o_acc_a, o_acc_r, o_acc_g, o_acc_b, o_depth, o_hit_a, o_hit_b, o_hit_k} = bank_q[32'(idx_q)*LaneW +: LaneW];
-  always_comb begin
-    logic [7:0]  gray;
-    logic [24:0] num;
-    logic [15:0] mean88;
-    logic [15:0] mean_round;
-    num = {1'b0, o_sum, 8'd0} + {17'd0, o_count[8:1]};
-    mean88 = (o_count == 9'd0) ? 16'd0 : 16'(num / {16'd0, o_count});
-    mean_round = mean88 + 16'd128;   // mean88 <= 65280: no overflow, below 255.5
-    unique case (cfg_i.mode)
-      tvr_pkg::ModeFirstHit: gray = o_value;
-      tvr_pkg::ModeAverage:  gray = 8'(mean_round >> 8);
-      tvr_pkg::ModeMip:      gray = o_max;
-      tvr_pkg::ModeMinIp:    gray = o_seen ? o_min : 8'd0;
-      default:               gray = 8'd0;
-    endcase
-    if (cfg_i.mode == tvr_pkg::ModeComposite)
-      bp_pixel_o.rgba = {to8(o_acc_a), to8(o_acc_b), to8(o_acc_g), to8(o_acc_r)};
-    else
-      bp_pixel_o.rgba = {8'd255, gray, gray, gray};
-    bp_pixel_o.depth = (o_hit && cfg_i.mode != tvr_pkg::ModeAverage) ? {7'd0, o_depth} : 16'hFFFF;
-    bp_pixel_o.hit_a = o_hit_a;
-    bp_pixel_o.hit_b = o_hit_b;
-    bp_pixel_o.hit_k = o_hit_k;
+  logic        f2_valid_q, f2_last_q;
+  tvr_pkg::bp_pixel_t f2_pixel_q;
+  logic [23:0] f2_num_q;
+  logic [8:0]  f2_den_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) f2_valid_q <= 1'b0;
+    else if (pre_adv) f2_valid_q <= f1_valid_q;
+  end
+  always_ff @(posedge clk_i) begin
+    if (pre_adv && f1_valid_q) begin
+      f2_last_q <= f1_last_q;
+      if (cfg_i.mode == tvr_pkg::ModeComposite)
+        f2_pixel_q.rgba <= {round8(f1_y_a), round8(f1_y_b), round8(f1_y_g), round8(f1_y_r)};
+      else
+        f2_pixel_q.rgba <= {8'd255, f1_gray, f1_gray, f1_gray};
+      f2_pixel_q.depth <= f1_depth;
+      f2_pixel_q.hit_a <= f1_hit_a;
+      f2_pixel_q.hit_b <= f1_hit_b;
+      f2_pixel_q.hit_k <= f1_hit_k;
+      f2_num_q <= f1_num;
+      f2_den_q <= f1_den;
+    end
+  end
+
+  // ---- divider: mean88 = num / count (num < count * 2^16, count 0 -> 0); the pixel rides
+  // along as the tag.
+  localparam int unsigned TagW = 76;   // {last, bp_pixel_t}
+  logic              dv_valid, dv_last;
+  logic [15:0]       dv_mean88;
+  tvr_pkg::bp_pixel_t dv_pixel;
+  tvr_div_pipe #(
+    .NumW(24), .DenW(9), .QuotW(16), .StageBits(DivStageBits), .TagW(TagW)
+  ) u_div (
+    .clk_i, .rst_ni,
+    .in_valid_i  (f2_valid_q),
+    .in_ready_o  (pre_adv),
+    .num_i       (f2_num_q),
+    .den_i       (f2_den_q),
+    .tag_i       ({f2_last_q, f2_pixel_q}),
+    .out_valid_o (dv_valid),
+    .out_ready_i (out_adv),
+    .quot_o      (dv_mean88),
+    .tag_o       ({dv_last, dv_pixel})
+  );
+
+  // ---- output register: average's value = (mean88 + 128) >> 8 (mean88 <= 65280: < 256).
+  logic out_last_q;
+  logic [8:0] dv_round;
+  assign dv_round = dv_mean88[15:7] + 9'd1;
+  assign out_adv  = !bp_valid_o || bp_ready_i;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      bp_valid_o   <= 1'b0;
+      frame_done_o <= 1'b0;
+    end else begin
+      if (out_adv) bp_valid_o <= dv_valid;
+      frame_done_o <= bp_valid_o && bp_ready_i && out_last_q;
+    end
+  end
+  always_ff @(posedge clk_i) begin
+    if (out_adv && dv_valid) begin
+      out_last_q <= dv_last;
+      bp_pixel_o <= dv_pixel;
+      if (cfg_i.mode == tvr_pkg::ModeAverage)
+        bp_pixel_o.rgba <= {8'd255, dv_round[8:1], dv_round[8:1], dv_round[8:1]};
+    end
   end
 
   logic unused;
-  assign unused = ^{cfg_i, lut_wr_i, o_done};
+  assign unused = ^{cfg_i, lut_wr_i, m_done, m_y_a[24], m_y_a[14:0], m_y_r[24], m_y_r[14:0],
+                    m_y_g[24], m_y_g[14:0], m_y_b[24], m_y_b[14:0], dv_mean88[6:0], dv_round[0]};
 endmodule

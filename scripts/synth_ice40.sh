@@ -2,7 +2,7 @@
 # synth_ice40.sh: iCE40 flow. Debian yosys (synth_ice40) + nextpnr-ice40 + icepack, with the
 # iCEBreaker board top (rtl/board/tvr_board_icebreaker.sv) around the unchanged core.
 #   scripts/synth_ice40.sh [--device up5k|hx8k] [--lanes P] [--maxbp N] [--voldepth N]
-#                          [--freq MHz] [--timeout S]
+#                          [--maxdimlog2 N] [--freq MHz] [--timeout S]
 #   up5k: iCEBreaker (iCE40UP5K-SG48, constraints/icebreaker.pcf, DSPs used); hx8k: iCE40HX8K-
 #   CT256 with free pin placement (an estimate: the pcf is for the iCEBreaker).
 # Output: $SYN_OUT/ice40-<device>-p<P>-bp<N>/ (yosys.log, nextpnr.log, critical_path.txt,
@@ -10,13 +10,14 @@
 set -euo pipefail
 source "$(dirname "$0")/synth_common.sh"
 
-device=up5k lanes=1 maxbp=32 voldepth=2048 freq=24 tmo=1800
+device=up5k lanes=1 maxbp=32 voldepth=2048 maxdim=5 freq=24 tmo=1800
 while [ $# -gt 0 ]; do
   case "$1" in
     --device) device="$2"; shift 2 ;;
     --lanes) lanes="$2"; shift 2 ;;
     --maxbp) maxbp="$2"; shift 2 ;;
     --voldepth) voldepth="$2"; shift 2 ;;
+    --maxdimlog2) maxdim="$2"; shift 2 ;;
     --freq) freq="$2"; shift 2 ;;
     --timeout) tmo="$2"; shift 2 ;;
     -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
@@ -30,7 +31,7 @@ case "$device" in
 esac
 
 top=tvr_board_icebreaker
-cfg="P=$lanes MaxBp=${maxbp}x$maxbp vol=$((lanes * voldepth))"
+cfg="P=$lanes MaxBp=${maxbp}x$maxbp vol=$((lanes * voldepth)) dims<=$((1 << maxdim))"
 dir="$SYN_OUT/ice40-$device-p$lanes-bp$maxbp"
 mkdir -p "$dir"
 res="$dir/result.txt"
@@ -45,7 +46,7 @@ srcs="$(synth_sources | tr '\n' ' ') $ROOT/rtl/board/$top.sv"
 echo "synth_ice40: yosys synth_ice40 $device ($cfg) -> $dir/yosys.log"
 if ! timeout "$tmo" yosys -q -l "$dir/yosys.log" -p "
     read_verilog -sv $srcs
-    chparam -set Lanes $lanes -set MaxBpW $maxbp -set MaxBpH $maxbp -set VolDepth $voldepth $top
+    chparam -set Lanes $lanes -set MaxBpW $maxbp -set MaxBpH $maxbp -set VolDepth $voldepth -set MaxDimLog2 $maxdim $top
     synth_ice40 $dsp -top $top -json $dir/$top.json
     tee -q -o $dir/stat.json stat -json" > /dev/null; then
   kv "$res" status "yosys failed (see yosys.log)"; exit 1

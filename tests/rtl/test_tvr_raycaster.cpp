@@ -9,6 +9,7 @@
 
 #include "Vtvr_raycaster_p1.h"
 #include "Vtvr_raycaster_p4.h"
+#include "Vtvr_raycaster_p4_d5.h"
 #include "raycast_bench.h"
 #include "tvr/renderer.h"
 #include "tvr/tf.h"
@@ -173,4 +174,12 @@ TEST_CASE("raycaster: a dim of 256 (32 bricks) matches the reference in every mo
     check_volume<Vtvr_raycaster_p1>(vol, {"long", 35, 20, tvr::Mode::Mip, true}, 1, 3, 0.1, seed++);
     check_volume<Vtvr_raycaster_p4>(vol, {"long", -20, 40, tvr::Mode::Composite, false}, 4, 5, 0.2, seed++);
   }
+}
+
+TEST_CASE("raycaster: a core built for 32^3 (MaxDimLog2 5) matches the reference, dims up to 32", "[rtl][image]") {
+  // Its template and crossing tables hold 32 and 33 entries; a dim of 32 reaches both ends.
+  uint32_t seed = 40;
+  for (auto m : kModes)
+    for (auto& v : kViews) check<Vtvr_raycaster_p4_d5>({"sphere:32", v[0], v[1], m, true}, 4, 4, 0.1, seed++);
+  check<Vtvr_raycaster_p4_d5>({"shepp-logan:24", 35, 20, tvr::Mode::Composite, false}, 4, 0, 0.0, seed++);
 }
