@@ -1,29 +1,73 @@
 #!/usr/bin/env bash
-# gate_check.sh: gate-level check. Yosys synthesises a small build of tvr_board_core (UART
-# bridge, on-chip volume, tvr_top; P = 4, MaxBp 64x64, 2048 words per bank, 4 clocks per UART
-# bit: the build of tests/rtl/test_uart_bridge.cpp) to generic gates, writes the netlist as
-# Verilog, and the bench simulates netlist and RTL with Verilator on small phantom frames
-# (firsthit + Phong, MIP, an oblique trilinear slice): the pixels must be identical, and
-# equal to the reference.
-#   scripts/gate_check.sh [BUILD_DIR]      default build/gate
+# gate_check.sh: the gate-level check. Yosys 0.23 synthesises a small build of tvr_board_core
+# (UART bridge, on-chip volume, tvr_top; parameters in tests/rtl/units_gate.cmake: P = 2,
+# MaxBp 32x32, MaxDimLog2 5, 2048 words per bank, 4 clocks per UART bit) to generic gates
+# ($_AND_, $_XOR_, $_DFF_PN0_, ...; the RAMs stay memories, as block RAM would) and writes
+# the netlist as Verilog. The build (units_gate.cmake) verilates netlist and RTL into one
+# bench, tvr_gate_tests (tests/rtl/test_uart_bridge.cpp with TVR_BOARD_GATE): phantom volumes
+# loaded and frames rendered over the modelled UART on both models (first hit + Phong with
+# polygon and gradient normals, MIP, composite, average, an oblique trilinear slice); the
+# netlist pixels must equal the RTL pixels, and those the reference. The sources are what
+# rtl/rtl.f and rtl/board/board.f name when the build runs.
+#   scripts/gate_check.sh [BUILD_DIR]   build tvr_gate_tests in BUILD_DIR (default build/,
+#                                       configured if needed) and run it (ctest gate/board)
+#   scripts/gate_check.sh --netlist OUT.v [--top MODULE] [--noshare] Name=Value...
+#                                       the synthesis only (the build's custom command);
+#                                       top tvr_board_core unless --top (tvr_top alone:
+#                                       tests/rtl/units_gate_top.cmake); --noshare: no
+#                                       Yosys `share` pass; Yosys log OUT.log
 set -euo pipefail
 source "$(dirname "$0")/synth_common.sh"
-bdir="${1:-$ROOT/build/gate}"
-mkdir -p "$bdir"
-synth_check_core || exit 1
 
-net="$bdir/tvr_board_core_gate.v"
-echo "gate_check: yosys synth -flatten (generic gates) -> $net (log $bdir/yosys.log)"
-yosys -q -l "$bdir/yosys.log" -p "
-  read_verilog -sv $(synth_sources | tr '\n' ' ')
-  chparam -set Lanes 4 -set MaxBpW 64 -set MaxBpH 64 -set VolDepth 2048 -set ClksPerBit 4 tvr_board_core
-  synth -flatten -top tvr_board_core
-  opt_clean -purge
-  write_verilog -noattr $net" > /dev/null
-grep -c '\$_' "$net" > /dev/null || true
+# Generic synthesis as `synth` does it, except memory_map: memories stay $mem cells, which
+# write_verilog prints as arrays (Verilator reads them; mapped to flip-flops the netlist is
+# ten times larger and Yosys takes many minutes). The hierarchy is kept (each parameter set
+# of a module is synthesised once), and ABC alone optimises the gates: the opt passes on the
+# gate-level design cost more time than all the rest.
+synth_netlist() {
+  local out="$1" top="$2" synth_opts="$3"; shift 3
+  local chparam="" kv
+  for kv in "$@"; do chparam+=" -set ${kv%%=*} ${kv#*=}"; done
+  mkdir -p "$(dirname "$out")"
+  synth_check_core || exit 1
+  local log="${out%.v}.log"
+  echo "gate_check: yosys ($top$synth_opts, generic gates, $*) -> $out (log $log)"
+  yosys -q -q -l "$log" -p "
+    read_verilog -sv $(synth_sources | tr '\n' ' ')
+    chparam$chparam $top
+    synth -top $top $synth_opts -run :fine
+    opt -fast -full
+    techmap
+    abc -fast
+    opt_clean -purge
+    check -assert
+    stat
+    write_verilog -noattr $out.tmp" > /dev/null
+  mv "$out.tmp" "$out"
+  if grep -qE '\$_DLATCH|\$dlatch' "$out"; then echo "gate_check: latches in $out" >&2; exit 1; fi
+}
 
-echo "gate_check: building the bench with the netlist in $bdir/cmake"
-cmake -S "$ROOT" -B "$bdir/cmake" -DCMAKE_BUILD_TYPE=Release -DTVR_BOARD_TESTS=ON -DTVR_BOARD_GATE_NETLIST="$net" > "$bdir/cmake.log"
-cmake --build "$bdir/cmake" -j "${JOBS:-2}" --target tvr_board_tests > "$bdir/build.log"
+if [ "${1:-}" = "--netlist" ]; then
+  [ $# -ge 2 ] || { echo "usage: gate_check.sh --netlist OUT.v Name=Value..." >&2; exit 2; }
+  out="$2"; shift 2
+  top=tvr_board_core synth_opts=""
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --top) top="$2"; shift 2 ;;
+      --noshare) synth_opts+=" -noshare"; shift ;;
+      *) break ;;
+    esac
+  done
+  synth_netlist "$out" "$top" "$synth_opts" "$@"
+  exit 0
+fi
+
+bdir="${1:-$ROOT/build}"
+if [ ! -f "$bdir/CMakeCache.txt" ]; then
+  cmake -S "$ROOT" -B "$bdir" -DCMAKE_BUILD_TYPE=Release > /dev/null
+fi
+echo "gate_check: building tvr_gate_tests in $bdir (netlist, two models, bench)"
+cmake --build "$bdir" -j "${JOBS:-2}" --target tvr_gate_tests
 echo "gate_check: netlist vs RTL vs reference"
-"$bdir/cmake/tests/rtl/tvr_board_tests" "[gate]"
+exe="$bdir/tests/rtl/tvr_gate_tests"
+"$exe" --durations yes

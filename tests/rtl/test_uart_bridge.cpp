@@ -3,6 +3,8 @@
 // tvr::register_writes(), loads the volume in the flat bank order (word * P + bank), starts
 // the frame and reads the pixels back; they must equal the reference image, rgba and depth.
 // The model's build: P = 4, MaxBp 64x64, 2048 words per bank, 4 clocks per UART bit.
+// Built with TVR_BOARD_GATE (tvr_gate_tests, tests/rtl/units_gate.cmake) it holds only the
+// gate-level check: the RTL and the Yosys netlist of the gate build (scripts/gate_check.sh).
 #include <catch2/catch.hpp>
 
 #include <deque>
@@ -10,9 +12,11 @@
 #include <sstream>
 #include <vector>
 
-#include "Vboard_core.h"
 #ifdef TVR_BOARD_GATE
-#include "Vboard_gate.h"  // the Yosys netlist of the same build (scripts/gate_check.sh)
+#include "Vboard_gate.h"  // the Yosys netlist of the gate build
+#include "Vboard_rtl.h"   // the RTL of the same build
+#else
+#include "Vboard_core.h"
 #endif
 #include "tvr/addr_unit.h"
 #include "tvr/regmap.h"
@@ -22,9 +26,15 @@
 
 namespace {
 
+#ifdef TVR_BOARD_GATE
+constexpr int kClksPerBit = TVR_GATE_CLKS_PER_BIT;  // units_gate.cmake
+constexpr uint32_t kLanes = TVR_GATE_LANES;
+constexpr uint32_t kWordsPerBank = TVR_GATE_VOL_DEPTH;
+#else
 constexpr int kClksPerBit = 4;  // units_board.cmake: -GClksPerBit=4
 constexpr uint32_t kLanes = 4;
 constexpr uint32_t kWordsPerBank = 2048;
+#endif
 constexpr uint8_t kStatusOk = 0xA0;
 
 // The board model with a UART on each side: bytes in are serialised 8N1 onto uart_rx_i,
@@ -65,6 +75,8 @@ class UartBoard {
   }
   uint64_t cycles() const { return cycles_; }
   bool irq() const { return m_->irq_o; }
+
+  std::vector<uint8_t> loaded;  // the flat bank image the last volume load wrote
 
  private:
   void tick() {
@@ -130,8 +142,10 @@ uint32_t read_reg(B& b, uint32_t addr) {
 }
 
 // Registers (streamed; one status byte back per write), volume, START, pixels back.
+// reuse_volume: no load when the board already holds this bank image.
 template <class B>
-tvr::Image run_frame_over_uart(B& b, const tvr::FrameConfig& cfg, const tvr::Volume& vol) {
+tvr::Image run_frame_over_uart(B& b, const tvr::FrameConfig& cfg, const tvr::Volume& vol,
+                               bool reuse_volume = false) {
   const auto writes = tvr::register_writes(cfg);
   for (const auto& w : writes) write_reg(b, w.addr, w.data);
   const auto acks = b.receive(writes.size(), (writes.size() * 8 + 20) * kByteCycles);
@@ -144,13 +158,16 @@ tvr::Image run_frame_over_uart(B& b, const tvr::FrameConfig& cfg, const tvr::Vol
   std::vector<uint8_t> flat(size_t(au.bank_words()) * kLanes);
   for (uint32_t p = 0; p < kLanes; ++p)
     for (uint32_t w = 0; w < au.bank_words(); ++w) flat[size_t(w) * kLanes + p] = img[p][w];
-  b.send({0x56});
-  b.send32(0);
-  b.send32(uint32_t(flat.size()));
-  for (uint8_t v : flat) b.send({v});
-  const auto vack = b.receive(1, (flat.size() + 30) * kByteCycles);
-  REQUIRE(vack.size() == 1);
-  REQUIRE(int(vack[0]) == kStatusOk);
+  if (!reuse_volume || b.loaded != flat) {
+    b.send({0x56});
+    b.send32(0);
+    b.send32(uint32_t(flat.size()));
+    for (uint8_t v : flat) b.send({v});
+    const auto vack = b.receive(1, (flat.size() + 30) * kByteCycles);
+    REQUIRE(vack.size() == 1);
+    REQUIRE(int(vack[0]) == kStatusOk);
+    b.loaded = flat;
+  }
 
   write_reg(b, tvr::reg::kCtrl, tvr::reg::kCtrlStart);
   REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
@@ -199,6 +216,7 @@ tvr::FrameConfig render_config(const tvr::Volume& vol, tvr::Mode mode, bool shad
   return tvr::make_frame_config(vol, view, opt);
 }
 
+#ifndef TVR_BOARD_GATE
 TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
   UartBoard<Vboard_core> b;
   b.send({0x49});
@@ -212,6 +230,8 @@ TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
   REQUIRE(b.receive(1, 20 * kByteCycles) == std::vector<uint8_t>{kStatusOk});
   CHECK(read_reg(b, tvr::reg::kThreshold) == 77);
 }
+
+#endif
 
 struct Case {
   const char* what;
@@ -233,6 +253,7 @@ std::vector<Case> bridge_cases(const tvr::Volume& vol) {
 
 }  // namespace
 
+#ifndef TVR_BOARD_GATE
 TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference", "[rtl]") {
   const tvr::Volume vol = tvr::make_phantom("sphere:16");
   UartBoard<Vboard_core> b;
@@ -245,19 +266,62 @@ TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference
   }
 }
 
-#ifdef TVR_BOARD_GATE
-TEST_CASE("gate: the Yosys netlist gives the pixels of the RTL and the reference", "[rtl][gate]") {
-  const tvr::Volume vol = tvr::make_phantom("sphere:16");
-  UartBoard<Vboard_core> rtl_board;
+#else
+namespace {
+
+// A 16 x 16 viewport: the pixel read-back over the UART is most of a frame's cycles.
+tvr::FrameConfig gate_config(const tvr::Volume& vol, tvr::Mode mode, bool shade,
+                             tvr::NormalMethod normals = tvr::NormalMethod::Polygon) {
+  tvr::View view;
+  tvr::view_from_angles(30, 20, view);
+  view.viewport_w = view.viewport_h = 16;
+  tvr::RenderOptions opt;
+  opt.lanes = kLanes;
+  opt.mode = mode;
+  opt.shade = shade;
+  opt.normals = normals;
+  return tvr::make_frame_config(vol, view, opt);
+}
+
+// Netlist and RTL frame by frame: identical pixels, and those of the reference.
+void check_gate_frames(const tvr::Volume& vol, const std::vector<Case>& cases) {
+  UartBoard<Vboard_rtl> rtl_board;
   UartBoard<Vboard_gate> gate_board;
-  for (const Case& c : bridge_cases(vol)) {
+  for (const Case& c : cases) {
     INFO(c.what);
     const tvr::Image ref = c.cfg.op == tvr::Op::Slice ? tvr::slice_image(c.cfg, vol)
                                                       : tvr::render_frame(c.cfg, vol, 1).image;
-    const tvr::Image rtl = run_frame_over_uart(rtl_board, c.cfg, vol);
-    const tvr::Image gate = run_frame_over_uart(gate_board, c.cfg, vol);
+    REQUIRE(tvr::config_error_code(c.cfg, TVR_GATE_MAX_BP, TVR_GATE_MAX_BP,
+                                   1u << TVR_GATE_MAX_DIM_LOG2) == 0);  // fits the build
+    const tvr::Image rtl = run_frame_over_uart(rtl_board, c.cfg, vol, true);
+    require_same(rtl, ref);
+    const tvr::Image gate = run_frame_over_uart(gate_board, c.cfg, vol, true);
     require_same(gate, rtl);
-    require_same(gate, ref);
+    // The frame must show something, or equality says little.
+    size_t lit = 0;
+    for (uint32_t px : ref.rgba) lit += (px & 0xFFFFFFu) != 0;
+    CHECK(lit > ref.rgba.size() / 10);
   }
+}
+
+}  // namespace
+
+TEST_CASE("gate: the netlist renders the sphere like the RTL and the reference", "[rtl][gate]") {
+  const tvr::Volume vol = tvr::make_phantom("sphere:16");
+  tvr::SliceOptions so;
+  so.viewport_w = so.viewport_h = 16;
+  so.axes = std::array<double, 6>{1, 0.3, 0.2, -0.2, 1, 0.4};
+  so.trilinear = true;
+  check_gate_frames(vol, {{"firsthit, Phong", gate_config(vol, tvr::Mode::FirstHit, true)},
+                          {"mip", gate_config(vol, tvr::Mode::Mip, false)},
+                          {"composite", gate_config(vol, tvr::Mode::Composite, false)},
+                          {"oblique slice, trilinear", tvr::make_slice_config(vol, so, kLanes)}});
+}
+
+TEST_CASE("gate: the netlist renders shepp-logan like the RTL and the reference", "[rtl][gate]") {
+  const tvr::Volume vol = tvr::make_phantom("shepp-logan:16");
+  check_gate_frames(vol, {{"firsthit, Phong, gradient normals",
+                           gate_config(vol, tvr::Mode::FirstHit, true, tvr::NormalMethod::Gradient)},
+                          {"average", gate_config(vol, tvr::Mode::Average, false)}});
 }
 #endif

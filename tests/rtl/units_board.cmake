@@ -52,15 +52,8 @@ if(_board_sim AND TARGET tvr_ref)
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
     VERILATOR_ARGS -Wall -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
-  # scripts/gate_check.sh: the Yosys netlist of the same build, as a second model.
-  set(TVR_BOARD_GATE_NETLIST "" CACHE FILEPATH "Yosys netlist of tvr_board_core (scripts/gate_check.sh)")
-  if(TVR_BOARD_GATE_NETLIST)
-    target_compile_definitions(tvr_board_tests PRIVATE TVR_BOARD_GATE=1)
-    verilate(tvr_board_tests PREFIX Vboard_gate TOP_MODULE tvr_board_core
-      SOURCES ${TVR_BOARD_GATE_NETLIST}
-      VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style
-      OPT_FAST -O1 OPT_SLOW -O1 OPT_GLOBAL -O1)
-  endif()
+  # The gate-level check (scripts/gate_check.sh, ctest gate/board): its own build and bench.
+  include(${CMAKE_CURRENT_LIST_DIR}/units_gate.cmake)
 endif()
 
 catch_discover_tests(tvr_board_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 900 LABELS rtl)
