@@ -8,7 +8,7 @@ TVR_SIM  = $(BUILD)/tb/tvr-sim
 ENGINE   = data/engine.256x256x110
 BRAIN    = data/brain.256x256x109
 
-.PHONY: all build deps data test test-fast lint sim wave synth demo bench help clean
+.PHONY: all build deps data test test-fast lint sim wave synth gate demo bench help clean
 
 all: build
 
@@ -20,6 +20,7 @@ help:
 	@echo "make sim        one frame of the engine CT through the RTL, compared with the reference"
 	@echo "make wave       an FST trace of a small frame and a GTKWave save file"
 	@echo "make synth      synthesis and place-and-route for iCE40, ECP5 and Xilinx 7: a table"
+	@echo "make gate       the Yosys gate netlist of a small core simulated against the RTL"
 	@echo "make demo       render the engine CT and the MRI head (PNG files in $(OUT)/), RTL check"
 	@echo "make bench      cycle counts and software wall times, as tables"
 
@@ -57,6 +58,9 @@ wave: build
 synth:
 	@scripts/setup-deps.sh --synth
 	@scripts/synth.sh
+
+gate: data build
+	@scripts/gate_check.sh $(BUILD)
 
 demo: data build
 	@scripts/demo.sh $(BUILD) $(OUT)
