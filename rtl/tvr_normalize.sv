@@ -3,8 +3,10 @@
 //   Shift all components by one amount so that 2^11 <= max|N_c| < 2^12; r = N.N; when
 //   r >= 2^24 halve once more (arithmetic) and recompute r; idx = clamp((r >> 15) - 128, 0, 383);
 //   n_c = (N_c * rsqrt_lut[idx] + 2^15) >> 16. The rsqrt LUT (384 x 20 bits) is written through
-//   lut_wr_i (sel = LutRsqrt). Multi-cycle: 5 or 6 cycles per vector, one vector at a time;
+//   lut_wr_i (sel = LutRsqrt). Multi-cycle: 6 or 7 cycles per vector, one vector at a time;
 //   in_ready_o is high only when idle. A zero input gives zero (the callers never send one).
+//   Stages: idle (take the input), msb (msb(|N_c|) per component, registered), shift (their max,
+//   then the shift), square (halve?), lut (synchronous rsqrt read), mul, out.
 module tvr_normalize #(
   parameter int unsigned InW = 32   // signed input component width
 ) (
@@ -18,7 +20,7 @@ module tvr_normalize #(
   input  logic                 out_ready_i,
   output logic [47:0]          out_vec_o    // {k, b, a}, each signed 16 (Q1.14)
 );
-  typedef enum logic [2:0] {StIdle, StShift, StSquare, StLut, StMul, StOut} state_e;
+  typedef enum logic [2:0] {StIdle, StMsb, StShift, StSquare, StLut, StMul, StOut} state_e;
   state_e state_q;
 
   // rsqrt table.
@@ -31,18 +33,22 @@ module tvr_normalize #(
     lut_rd_q <= lut_q[lut_idx];
   end
 
-  // Input and its magnitude.
+  // Input and the msb of its largest magnitude: msb(max_c |N_c|) = max_c msb(|N_c|), since msb
+  // does not decrease with the value (so no wide compare). msb(|N_c|) registered per component.
   logic signed [InW-1:0] in_q [3];
   logic [InW:0]          mag [3];
-  logic [InW:0]          m;
+  logic [5:0]            msb_c [3];
+  logic [5:0]            msb_c_q [3];
   logic [5:0]            msb;
   always_comb begin
-    for (int c = 0; c < 3; c++) mag[c] = in_q[c][InW-1] ? -{in_q[c][InW-1], in_q[c]} : {1'b0, in_q[c]};
-    m = mag[0];
-    if (mag[1] > m) m = mag[1];
-    if (mag[2] > m) m = mag[2];
-    msb = '0;
-    for (int i = 0; i <= InW; i++) if (m[i]) msb = 6'(i);
+    for (int c = 0; c < 3; c++) begin
+      mag[c] = in_q[c][InW-1] ? -{in_q[c][InW-1], in_q[c]} : {1'b0, in_q[c]};
+      msb_c[c] = '0;
+      for (int i = 0; i <= InW; i++) if (mag[c][i]) msb_c[c] = 6'(i);
+    end
+    msb = msb_c_q[0];
+    if (msb_c_q[1] > msb) msb = msb_c_q[1];
+    if (msb_c_q[2] > msb) msb = msb_c_q[2];
   end
 
   // Shifted vector: |v_c| < 2^12 (14-bit signed is enough).
@@ -84,7 +90,8 @@ module tvr_normalize #(
     if (!rst_ni) state_q <= StIdle;
     else begin
       unique case (state_q)
-        StIdle:   if (in_valid_i) state_q <= StShift;
+        StIdle:   if (in_valid_i) state_q <= StMsb;
+        StMsb:    state_q <= StShift;
         StShift:  state_q <= StSquare;
         StSquare: if (r < 28'h100_0000) state_q <= StLut;
         StLut:    state_q <= StMul;
@@ -101,6 +108,7 @@ module tvr_normalize #(
         if (in_valid_i)
           for (int c = 0; c < 3; c++) in_q[c] <= in_vec_i[c*InW +: InW];
       end
+      StMsb:   for (int c = 0; c < 3; c++) msb_c_q[c] <= msb_c[c];
       StShift: for (int c = 0; c < 3; c++) v_q[c] <= shifted[c][13:0];
       StSquare: begin
         r_q <= r;

@@ -4,6 +4,7 @@
 //   depth, hit position unchanged); pixels without a hit pass unchanged.
 //   One shared 3-multiplier dot product (n.L, n.V, L.V in turn), the spec LUT (256 x 8, written
 //   through lut_wr_i, sel = LutSpec). 6 cycles per hit pixel, 2 per empty pixel.
+//   2 (n.L)(n.V) is registered during the L.V cycle, so the spec-index cycle has no multiplier.
 module tvr_shade_phong (
   input  logic                 clk_i,
   input  logic                 rst_ni,
@@ -50,13 +51,13 @@ module tvr_shade_phong (
   assign dot14 = 20'(dot >>> 14);
 
   logic signed [19:0] ndl_q, ndv_q, ldv_q;
-  logic signed [40:0] nn2;
+  logic signed [40:0] nn2, nn2_q;
   logic signed [26:0] rdv;
   logic [18:0]        diff;
   logic [31:0]        lit;
   logic [31:0]        lit_q;
   assign nn2  = 41'(ndl_q * ndv_q) <<< 1;
-  assign rdv  = 27'(nn2 >>> 14) - 27'(ldv_q);
+  assign rdv  = 27'(nn2_q >>> 14) - 27'(ldv_q);
   always_comb begin
     if (rdv < 0)                      spec_idx = 8'd0;
     else if ((rdv >>> 6) > 27'sd255)  spec_idx = 8'd255;
@@ -112,7 +113,10 @@ module tvr_shade_phong (
       end
       StNdl: ndl_q <= dot14;
       StNdv: ndv_q <= dot14;
-      StLdv: ldv_q <= dot14;
+      StLdv: begin
+        ldv_q <= dot14;
+        nn2_q <= nn2;                 // ndl_q, ndv_q are final here
+      end
       StSpec: lit_q <= lit;           // spec_rd_q loads from spec_idx in this cycle
       StMix: px_q.rgba <= rgba_out;
       default: ;
@@ -120,6 +124,6 @@ module tvr_shade_phong (
   end
 
   logic unused;
-  assign unused = ^{cfg_i, lut_wr_i.data[31:8], lut_wr_i.idx[9:8], dot[13:0], nn2, rdv, hl_full[7:0],
-                    lit_c[0], lit_c[1], lit_c[2], sum_c[0], sum_c[1], sum_c[2]};
+  assign unused = ^{cfg_i, lut_wr_i.data[31:8], lut_wr_i.idx[9:8], dot[13:0], nn2, nn2_q[13:0], rdv,
+                    hl_full[7:0], lit_c[0], lit_c[1], lit_c[2], sum_c[0], sum_c[1], sum_c[2]};
 endmodule
