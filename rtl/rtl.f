@@ -1,7 +1,9 @@
 // rtl.f: every file of the tvr core in compile order (paths relative to this file: verilator -F).
 // Read by scripts/lint.sh, tb/CMakeLists.txt (verilate) and Yosys. Waivers: rtl/tvr.vlt.
 // By hand, from the repository root: verilator --lint-only -Wall rtl/tvr.vlt -F rtl/rtl.f --top-module tvr_top
-// (with -f instead of -F, add -y rtl so the names resolve).
+// With -f from the repository root the -y line below lets the bare names resolve; readers that
+// take this file as a plain list skip lines starting with '-'.
+-y rtl
 tvr_pkg.sv
 // shared handshake cells
 tvr_fifo.sv

@@ -2,6 +2,9 @@
 //   cfg_t is the frame configuration as registers hold it (ref/include/tvr/frame_config.h);
 //   bp_pixel_t is one base-plane pixel between compositor, shading and warp.
 //   Register addresses must equal ref/include/tvr/regmap.h (checked by a test).
+// The package defines the whole register map and every enum; each module uses a part of it.
+// The waiver sits here, not in rtl/tvr.vlt, so that any reader of rtl/rtl.f lints clean.
+/* verilator lint_off UNUSEDPARAM */
 package tvr_pkg;
 
   // Modes (cfg.mode).
@@ -156,3 +159,4 @@ package tvr_pkg;
   localparam int unsigned RayBeatW = 50;  // $bits(ray_beat_t), for tools without $bits of a type
 
 endpackage
+/* verilator lint_on UNUSEDPARAM */

@@ -25,13 +25,14 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$log_dir"
 
-# The ordered file list (comments and blank lines dropped), as absolute paths.
+# The ordered file list (comments, option lines and blank lines dropped), as absolute paths.
 files=()
 missing=()
 while IFS= read -r line; do
   line="${line%%//*}"
   line="$(echo "$line" | tr -d '[:space:]')"
   [ -z "$line" ] && continue
+  [ "${line#-}" != "$line" ] && continue   # an option line (-y), for verilator -f
   files+=("$root/rtl/$line")
   [ -f "$root/rtl/$line" ] || missing+=("$line")
 done < "$root/rtl/rtl.f"

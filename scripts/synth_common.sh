@@ -6,12 +6,13 @@ REPORT="$ROOT/scripts/synth_report.py"
 SYN_RTL_F="${SYN_RTL_F:-$ROOT/rtl/rtl.f}"
 
 # The RTL of the core (rtl/rtl.f) and of the board (rtl/board/board.f), absolute paths,
-# in compile order; .f entries are relative to their file, // starts a comment.
+# in compile order; .f entries are relative to their file, // starts a comment, lines starting
+# with - are Verilator options (skipped).
 synth_sources() {
   local f d
   for f in "$SYN_RTL_F" "$ROOT/rtl/board/board.f"; do
     d="$(dirname "$f")"
-    sed -e 's|//.*||' -e 's/[[:space:]]*$//' "$f" | grep -v '^$' | sed "s|^|$d/|"
+    sed -e 's|//.*||' -e 's/[[:space:]]*$//' "$f" | grep -v -e '^$' -e '^-' | sed "s|^|$d/|"
   done
 }
 

@@ -7,7 +7,7 @@ set(TVR_RTL_SOURCES "")
 set(_tvr_rtl_missing "")
 foreach(_line IN LISTS _tvr_rtl_lines)
   string(STRIP "${_line}" _line)
-  if(_line STREQUAL "" OR _line MATCHES "^//")
+  if(_line STREQUAL "" OR _line MATCHES "^//" OR _line MATCHES "^-")   # comments, options
     continue()
   endif()
   set(_file ${CMAKE_SOURCE_DIR}/rtl/${_line})
