@@ -4,14 +4,15 @@
 # constraint, and frames/s of the engine CT at that fmax from the cycle counts the benchmark
 # writes (build/bench/cycles.txt, lines "engine ... P=<p> ... cycles=<n>"; if absent the
 # table says so). Environment: SYN_OUT (default build/synth), CYCLES (the cycles file),
-# SYN_TIMEOUT (seconds per tool run, default 3600), SYN_QUICK=1 (skip the larger ECP5 runs).
+# SYN_TIMEOUT (seconds per tool run, default 7200: ECP5 placement alone took 52 min),
+# SYN_QUICK=1 (skip the larger ECP5 runs).
 #   iCE40 UP5K (iCEBreaker) P=1 MaxBp 32, iCE40 HX8K P=1 MaxBp 32,
 #   ECP5 85F (ULX3S) P=4 MaxBp 128 and P=8 MaxBp 128 (the largest P the core supports),
 #   XC7A100T (Arty A7) P=4 MaxBp 128 (Yosys estimate) and the AXI4 read master alone.
 set -uo pipefail
 source "$(dirname "$0")/synth_common.sh"
 export SYN_OUT
-tmo="${SYN_TIMEOUT:-3600}"
+tmo="${SYN_TIMEOUT:-7200}"
 cycles="${CYCLES:-$ROOT/build/bench/cycles.txt}"
 mkdir -p "$SYN_OUT"
 log="$SYN_OUT/synth.log"
@@ -24,9 +25,9 @@ run() {
 
 run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 2048 --freq 24
 run "$ROOT/scripts/synth_ice40.sh" --device hx8k --lanes 1 --maxbp 32 --voldepth 2048 --freq 24
-run "$ROOT/scripts/synth_ecp5.sh" --lanes 4 --maxbp 128 --voldepth 16384 --freq 50
+run "$ROOT/scripts/synth_ecp5.sh" --lanes 4 --maxbp 128 --voldepth 16384 --freq 20
 if [ "${SYN_QUICK:-0}" != 1 ]; then
-  run "$ROOT/scripts/synth_ecp5.sh" --lanes 8 --maxbp 128 --voldepth 8192 --freq 50
+  run "$ROOT/scripts/synth_ecp5.sh" --lanes 8 --maxbp 128 --voldepth 8192 --freq 20
 fi
 run "$ROOT/scripts/synth_xilinx.sh" --lanes 4 --maxbp 128 --voldepth 16384
 

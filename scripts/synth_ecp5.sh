@@ -8,7 +8,7 @@
 set -euo pipefail
 source "$(dirname "$0")/synth_common.sh"
 
-lanes=4 maxbp=128 voldepth=16384 freq=50 tmo=3600
+lanes=4 maxbp=128 voldepth=16384 freq=20 tmo=7200
 while [ $# -gt 0 ]; do
   case "$1" in
     --lanes) lanes="$2"; shift 2 ;;

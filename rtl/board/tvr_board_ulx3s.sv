@@ -1,5 +1,5 @@
 // tvr_board_ulx3s: ULX3S (ECP5 LFE5U-85F) top. The 25 MHz oscillator feeds an EHXPLLL
-//   (50 MHz core clock); the power button (active low) and PLL lock release the reset through
+//   (20 MHz core clock, below the measured fmax of the P = 4 build); the power button (active low) and PLL lock release the reset through
 //   tvr_reset_sync; tvr_board_core (UART bridge, on-chip volume, unchanged tvr_top) runs on it.
 //   UART over the FTDI (US1 port) at Baud. LEDs: 0 frame done (irq), 1 UART rx, 2 UART tx,
 //   7 reset released. Pins: constraints/ulx3s.lpf. Twin: none (board plumbing).
@@ -18,19 +18,19 @@ module tvr_board_ulx3s #(
   output logic [7:0] led,
   output logic       wifi_gpio0  // held high so the ESP32 does not reset the board
 );
-  localparam int unsigned ClkHz = 50_000_000;
+  localparam int unsigned ClkHz = 20_000_000;
 
   logic clk, pll_locked, rst_n;
 
-  // 25 MHz / CLKI_DIV * CLKFB_DIV = 50 MHz; VCO = 50 MHz * CLKOP_DIV = 600 MHz.
+  // 25 MHz / CLKI_DIV * CLKFB_DIV = 20 MHz; PFD 5 MHz; VCO = 20 MHz * CLKOP_DIV = 600 MHz.
   (* ICP_CURRENT="12" *) (* LPF_RESISTOR="8" *) (* MFG_ENABLE_FILTEROPAMP="1" *)
   (* MFG_GMCREF_SEL="2" *)
   EHXPLLL #(
     .PLLRST_ENA("DISABLED"), .INTFB_WAKE("DISABLED"), .STDBY_ENABLE("DISABLED"),
     .DPHASE_SOURCE("DISABLED"), .OUTDIVIDER_MUXA("DIVA"), .OUTDIVIDER_MUXB("DIVB"),
     .OUTDIVIDER_MUXC("DIVC"), .OUTDIVIDER_MUXD("DIVD"),
-    .CLKI_DIV(1), .CLKOP_ENABLE("ENABLED"), .CLKOP_DIV(12), .CLKOP_CPHASE(5),
-    .CLKOP_FPHASE(0), .FEEDBK_PATH("CLKOP"), .CLKFB_DIV(2)
+    .CLKI_DIV(5), .CLKOP_ENABLE("ENABLED"), .CLKOP_DIV(30), .CLKOP_CPHASE(14),
+    .CLKOP_FPHASE(0), .FEEDBK_PATH("CLKOP"), .CLKFB_DIV(4)
   ) u_pll (
     .RST(1'b0), .STDBY(1'b0), .CLKI(clk_25mhz), .CLKOP(clk), .CLKFB(clk), .CLKINTFB(),
     .PHASESEL0(1'b0), .PHASESEL1(1'b0), .PHASEDIR(1'b1), .PHASESTEP(1'b1),
