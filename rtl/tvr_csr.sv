@@ -11,12 +11,16 @@
 //   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
 //   - Counters clear at START and count while frame_i is high.
 //   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1, 31:28 MaxDimLog2.
+//   FEATURES: 0 HasShade, 1 HasSlice. The registers of a part the build leaves out take writes
+//   and read 0; a frame that needs the part fails with error 8, and their checks are skipped.
 module tvr_csr #(
   parameter int unsigned Lanes     = 4,
   parameter int unsigned BrickLog2 = 3,
   parameter int unsigned MaxBpW    = 512,
   parameter int unsigned MaxBpH    = 512,
-  parameter int unsigned MaxDimLog2 = 8     // dims above 2^MaxDimLog2: error 1
+  parameter int unsigned MaxDimLog2 = 8,    // dims above 2^MaxDimLog2: error 1
+  parameter bit          HasShade   = 1'b1,  // tvr_shade is built (else MODE.shade: error 8)
+  parameter bit          HasSlice   = 1'b1   // tvr_slice is built (else OP = slice: error 8)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -102,6 +106,27 @@ module tvr_csr #(
     endcase
   endfunction
 
+  // The registers of a part this build leaves out: they hold nothing and read 0.
+  function automatic logic absent_reg(input logic [5:0] idx);
+    logic [11:0] a;
+    a = {4'd0, idx, 2'd0};
+    unique case (a)
+      tvr_pkg::RegSmoothThr, tvr_pkg::RegNScale, tvr_pkg::RegGScale,
+      tvr_pkg::RegLightA, tvr_pkg::RegLightB, tvr_pkg::RegLightK,
+      tvr_pkg::RegViewA, tvr_pkg::RegViewB, tvr_pkg::RegViewK, tvr_pkg::RegKaKdKs:
+                 absent_reg = !HasShade;
+      tvr_pkg::RegSliceOx, tvr_pkg::RegSliceOy, tvr_pkg::RegSliceOz,
+      tvr_pkg::RegSliceSx, tvr_pkg::RegSliceSy, tvr_pkg::RegSliceSz,
+      tvr_pkg::RegSliceTx, tvr_pkg::RegSliceTy, tvr_pkg::RegSliceTz:
+                 absent_reg = !HasSlice;
+      default:   absent_reg = 1'b0;
+    endcase
+  endfunction
+  // The bits a register stores: its defined bits, none when its part is left out.
+  function automatic logic [31:0] stored_mask(input logic [5:0] idx);
+    stored_mask = absent_reg(idx) ? 32'd0 : reg_mask(idx);
+  endfunction
+
   // ---------------------------------------------------------------- AXI4-Lite write channel
   logic        aw_hold_q, w_hold_q, bvalid_q;
   logic [11:0] awaddr_q;
@@ -158,16 +183,18 @@ module tvr_csr #(
   end
 
   // ---------------------------------------------------------------- configuration registers
+  // Each register merges the write strobes with its own old value (no read-back mux).
   logic [NumSlots*32-1:0] regs_q;
-  logic [31:0] wr_merged;
-  assign wr_merged = (regs_q[wr_idx*32 +: 32] & ~wr_strb_mask) | (wdata_q & wr_strb_mask);
+  function automatic logic [31:0] merged(input logic [31:0] old);
+    merged = (old & ~wr_strb_mask) | (wdata_q & wr_strb_mask);
+  endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       regs_q <= '0;
     end else if (wr_fire && wr_cfg && !busy_i) begin
       for (int unsigned i = 0; i < NumSlots; i++) begin
-        if (wr_idx == i[5:0]) regs_q[i*32 +: 32] <= wr_merged & reg_mask(i[5:0]);
+        if (wr_idx == i[5:0]) regs_q[i*32 +: 32] <= merged(regs_q[i*32 +: 32]) & stored_mask(i[5:0]);
       end
     end else if (lut_wr_o.we) begin
       // LUT_DATA: the index advances
@@ -379,10 +406,14 @@ module tvr_csr #(
 
   logic done_q, error_q, bricks_valid_q;
   logic [7:0] err_code_q;
+  function automatic logic changes(input logic [11:0] addr);  // the write changes register addr
+    logic [31:0] old;
+    old = regs_q[(addr / 4) * 32 +: 32];
+    changes = awaddr_q == addr && (merged(old) & reg_mask(addr[7:2])) != old;
+  endfunction
   logic vol_change;
-  assign vol_change = wr_fire && wr_cfg && !busy_i &&
-      (awaddr_q == tvr_pkg::RegVolDims || awaddr_q == tvr_pkg::RegVolSy ||
-       awaddr_q == tvr_pkg::RegVolSz) && ((wr_merged & reg_mask(wr_idx)) != regs_q[wr_idx*32 +: 32]);
+  assign vol_change = wr_fire && wr_cfg && !busy_i && (changes(tvr_pkg::RegVolDims) ||
+                      changes(tvr_pkg::RegVolSy) || changes(tvr_pkg::RegVolSz));
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       done_q         <= 1'b0;
@@ -451,9 +482,15 @@ module tvr_csr #(
                         out_q14(cfg_o.view_a) || out_q14(cfg_o.view_b) || out_q14(cfg_o.view_k);
   assign bad_k        = cfg_o.ka > 9'd256 || cfg_o.kd > 9'd256 || cfg_o.ks > 9'd256;
 
+  // A part the build leaves out is checked first; its registers are not checked at all.
+  logic bad_feature, bad_shade_regs;
+  assign bad_feature    = (!HasSlice && cfg_o.op_slice) || (!HasShade && cfg_o.shade);
+  assign bad_shade_regs = HasShade && (out_q14(cfg_o.smooth_thr) || bad_vectors || bad_k);
+
   // The order of FrameConfig::validate(): the first failing check names the error.
   always_comb begin
-    if (bad_volume)                                  cfg_err_o = tvr_pkg::ErrVolume;
+    if (bad_feature)                                 cfg_err_o = tvr_pkg::ErrFeature;
+    else if (bad_volume)                             cfg_err_o = tvr_pkg::ErrVolume;
     else if (cfg_o.mode > tvr_pkg::ModeComposite)    cfg_err_o = tvr_pkg::ErrMode;
     else if (bad_viewport)                           cfg_err_o = tvr_pkg::ErrViewport;
     else if (cfg_o.op_slice)                         cfg_err_o = tvr_pkg::ErrNone;
@@ -463,7 +500,7 @@ module tvr_csr #(
     else if (bad_bp_size || bad_bp_origin)           cfg_err_o = tvr_pkg::ErrBasePlane;
     else if (cfg_o.opacity_limit > 17'd65536)        cfg_err_o = tvr_pkg::ErrParam;
     else if (bad_smooth_k || cfg_o.max_jump == 4'd0 || bad_surface) cfg_err_o = tvr_pkg::ErrMode;
-    else if (out_q14(cfg_o.smooth_thr) || bad_vectors || bad_k) cfg_err_o = tvr_pkg::ErrParam;
+    else if (bad_shade_regs)                         cfg_err_o = tvr_pkg::ErrParam;
     else                                             cfg_err_o = tvr_pkg::ErrNone;
   end
 
@@ -513,6 +550,8 @@ module tvr_csr #(
       rd_value = tvr_pkg::IdValue;
     end else if (s_axil_araddr == tvr_pkg::RegParams) begin
       rd_value = {4'(MaxDimLog2), 10'(MaxBpH - 1), 10'(MaxBpW - 1), 4'(BrickLog2), 4'(Lanes)};
+    end else if (s_axil_araddr == tvr_pkg::RegFeatures) begin
+      rd_value = {30'd0, HasSlice, HasShade};
     end else if (s_axil_araddr == tvr_pkg::RegCtrl) begin
       rd_value = 32'd0;
     end else if (s_axil_araddr[11:8] == 4'd0 && reg_mask(s_axil_araddr[7:2]) != 32'd0) begin

@@ -7,7 +7,9 @@
 //     render                   -> tvr_raycaster -> tvr_shade -> tvr_warp -> pixel stream
 //   DONE when the last pixel of the frame has been accepted on the stream. CTRL.SCAN alone
 //   rebuilds the brick map (BUSY, no DONE). Memory clients by priority: shade, raycaster, slice.
-//   Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
+//   HasShade / HasSlice = 0 leave tvr_shade (base-plane pixels go straight to the warp) or
+//   tvr_slice out of the build: a frame that needs them fails with error 8 (FEATURES says
+//   which parts are built). Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
 module tvr_top #(
   parameter int unsigned Lanes          = 4,    // P: 1, 2, 4, 8
   parameter int unsigned BrickLog2      = 3,
@@ -15,7 +17,9 @@ module tvr_top #(
   parameter int unsigned MaxBpW         = 512,
   parameter int unsigned MaxBpH         = 512,
   parameter int unsigned MaxOutstanding = 32,   // memory requests in flight per bank
-  parameter int unsigned MaxDimLog2     = 8     // volume dims up to 2^MaxDimLog2 (brick map size)
+  parameter int unsigned MaxDimLog2     = 8,    // volume dims up to 2^MaxDimLog2 (brick map size)
+  parameter bit          HasShade       = 1'b1, // normals, smoothing, Phong (tvr_shade)
+  parameter bit          HasSlice       = 1'b1  // oblique slices (tvr_slice)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -74,7 +78,9 @@ module tvr_top #(
     .BrickLog2(BrickLog2),
     .MaxBpW   (MaxBpW),
     .MaxBpH   (MaxBpH),
-    .MaxDimLog2(MaxDimLog2)
+    .MaxDimLog2(MaxDimLog2),
+    .HasShade (HasShade),
+    .HasSlice (HasSlice)
   ) u_csr (
     .clk_i,
     .rst_ni,
@@ -278,29 +284,39 @@ module tvr_top #(
   logic               sh_valid, sh_ready;
   tvr_pkg::bp_pixel_t sh_pixel;
 
-  tvr_shade #(
-    .Lanes         (Lanes),
-    .MemAddrW      (MemAddrW),
-    .MaxBpW        (MaxBpW),
-    .MaxOutstanding(MaxOutstanding)
-  ) u_shade (
-    .clk_i,
-    .rst_ni,
-    .cfg_i         (cfg),
-    .lut_wr_i      (lut_wr),
-    .start_i       (render_start_q),
-    .in_valid_i    (bp_valid),
-    .in_ready_o    (bp_ready),
-    .in_pixel_i    (bp_pixel),
-    .out_valid_o   (sh_valid),
-    .out_ready_i   (sh_ready),
-    .out_pixel_o   (sh_pixel),
-    .mc_req_valid_o(cl_req_valid[ClShade*Lanes +: Lanes]),
-    .mc_req_ready_i(cl_req_ready[ClShade*Lanes +: Lanes]),
-    .mc_req_addr_o (cl_req_addr[ClShade*Lanes*MemAddrW +: Lanes*MemAddrW]),
-    .mc_rsp_valid_i(cl_rsp_valid[ClShade*Lanes +: Lanes]),
-    .mc_rsp_data_i (cl_rsp_data)
-  );
+  if (HasShade) begin : g_shade
+    tvr_shade #(
+      .Lanes         (Lanes),
+      .MemAddrW      (MemAddrW),
+      .MaxBpW        (MaxBpW),
+      .MaxOutstanding(MaxOutstanding)
+    ) u_shade (
+      .clk_i,
+      .rst_ni,
+      .cfg_i         (cfg),
+      .lut_wr_i      (lut_wr),
+      .start_i       (render_start_q),
+      .in_valid_i    (bp_valid),
+      .in_ready_o    (bp_ready),
+      .in_pixel_i    (bp_pixel),
+      .out_valid_o   (sh_valid),
+      .out_ready_i   (sh_ready),
+      .out_pixel_o   (sh_pixel),
+      .mc_req_valid_o(cl_req_valid[ClShade*Lanes +: Lanes]),
+      .mc_req_ready_i(cl_req_ready[ClShade*Lanes +: Lanes]),
+      .mc_req_addr_o (cl_req_addr[ClShade*Lanes*MemAddrW +: Lanes*MemAddrW]),
+      .mc_rsp_valid_i(cl_rsp_valid[ClShade*Lanes +: Lanes]),
+      .mc_rsp_data_i (cl_rsp_data)
+    );
+  end else begin : g_no_shade
+    assign sh_valid = bp_valid;
+    assign sh_pixel = bp_pixel;
+    assign bp_ready = sh_ready;
+    assign cl_req_valid[ClShade*Lanes +: Lanes]                   = '0;
+    assign cl_req_addr[ClShade*Lanes*MemAddrW +: Lanes*MemAddrW] = '0;
+    logic unused_shade;
+    assign unused_shade = ^{cl_req_ready[ClShade*Lanes +: Lanes], cl_rsp_valid[ClShade*Lanes +: Lanes]};
+  end
 
   // ---------------------------------------------------------------- warp
   logic        wp_valid, wp_ready, wp_sof, wp_eol;
@@ -329,27 +345,40 @@ module tvr_top #(
   logic        sl_valid, sl_ready, sl_sof, sl_eol;
   logic [47:0] sl_data;
 
-  tvr_slice #(
-    .Lanes         (Lanes),
-    .MemAddrW      (MemAddrW),
-    .MaxOutstanding(MaxOutstanding)
-  ) u_slice (
-    .clk_i,
-    .rst_ni,
-    .cfg_i         (cfg),
-    .start_i       (slice_start_q),
-    .mc_req_valid_o(cl_req_valid[ClSlice*Lanes +: Lanes]),
-    .mc_req_ready_i(cl_req_ready[ClSlice*Lanes +: Lanes]),
-    .mc_req_addr_o (cl_req_addr[ClSlice*Lanes*MemAddrW +: Lanes*MemAddrW]),
-    .mc_rsp_valid_i(cl_rsp_valid[ClSlice*Lanes +: Lanes]),
-    .mc_rsp_data_i (cl_rsp_data),
-    .px_valid_o    (sl_valid),
-    .px_ready_i    (sl_ready),
-    .px_data_o     (sl_data),
-    .px_sof_o      (sl_sof),
-    .px_eol_o      (sl_eol),
-    .done_o        (slice_done)
-  );
+  if (HasSlice) begin : g_slice
+    tvr_slice #(
+      .Lanes         (Lanes),
+      .MemAddrW      (MemAddrW),
+      .MaxOutstanding(MaxOutstanding)
+    ) u_slice (
+      .clk_i,
+      .rst_ni,
+      .cfg_i         (cfg),
+      .start_i       (slice_start_q),
+      .mc_req_valid_o(cl_req_valid[ClSlice*Lanes +: Lanes]),
+      .mc_req_ready_i(cl_req_ready[ClSlice*Lanes +: Lanes]),
+      .mc_req_addr_o (cl_req_addr[ClSlice*Lanes*MemAddrW +: Lanes*MemAddrW]),
+      .mc_rsp_valid_i(cl_rsp_valid[ClSlice*Lanes +: Lanes]),
+      .mc_rsp_data_i (cl_rsp_data),
+      .px_valid_o    (sl_valid),
+      .px_ready_i    (sl_ready),
+      .px_data_o     (sl_data),
+      .px_sof_o      (sl_sof),
+      .px_eol_o      (sl_eol),
+      .done_o        (slice_done)
+    );
+  end else begin : g_no_slice
+    assign sl_valid   = 1'b0;
+    assign sl_data    = '0;
+    assign sl_sof     = 1'b0;
+    assign sl_eol     = 1'b0;
+    assign slice_done = 1'b0;
+    assign cl_req_valid[ClSlice*Lanes +: Lanes]                   = '0;
+    assign cl_req_addr[ClSlice*Lanes*MemAddrW +: Lanes*MemAddrW] = '0;
+    logic unused_slice;
+    assign unused_slice = ^{slice_start_q, sl_ready, cl_req_ready[ClSlice*Lanes +: Lanes],
+                            cl_rsp_valid[ClSlice*Lanes +: Lanes]};
+  end
 
   // ---------------------------------------------------------------- pixel stream out
   // The stage of the current OP feeds a skid register in front of the port.

@@ -31,7 +31,7 @@ case "$device" in
 esac
 
 top=tvr_board_icebreaker
-cfg="P=$lanes MaxBp=${maxbp}x$maxbp vol=$((lanes * voldepth)) dims<=$((1 << maxdim))"
+cfg="P=$lanes MaxBp=${maxbp}x$maxbp vol=$((lanes * voldepth)) dims<=$((1 << maxdim)), no shading or slices"
 dir="$SYN_OUT/ice40-$device-p$lanes-bp$maxbp"
 mkdir -p "$dir"
 res="$dir/result.txt"

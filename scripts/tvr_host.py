@@ -27,6 +27,8 @@ OP_WRITE, OP_READ, OP_VOLUME, OP_PIXELS, OP_PING = 0x57, 0x52, 0x56, 0x50, 0x49
 STATUS_BASE = 0xA0
 REG_CTRL, REG_STATUS, REG_ID, REG_PARAMS = 0x000, 0x004, 0x008, 0x00C
 REG_VOL_DIMS, REG_VOL_SY, REG_VOL_SZ, REG_OUT_SIZE, REG_CNT_CYCLES = 0x014, 0x018, 0x01C, 0x098, 0x100
+REG_OP, REG_MODE, REG_FEATURES = 0x010, 0x04C, 0x0C4
+FEATURE_SHADE, FEATURE_SLICE = 1 << 0, 1 << 1
 ID_VALUE = 0x54565201
 
 
@@ -260,6 +262,13 @@ def cmd_frame(board, args):
                             (args.regs, regs[REG_VOL_SY], lanes, sy, lanes))
     if REG_OUT_SIZE not in regs:
         raise HostError("%s: no OUT_SIZE write" % args.regs)
+    features = board.read(REG_FEATURES)
+    if regs.get(REG_OP, 0) & 1 and not features & FEATURE_SLICE:
+        raise HostError("%s: a slice, but this board's core is built without slices (FEATURES 0x%x)" %
+                        (args.regs, features))
+    if regs.get(REG_OP, 0) & 1 == 0 and regs.get(REG_MODE, 0) & (1 << 5) and not features & FEATURE_SHADE:
+        raise HostError("%s: a shaded frame, but this board's core is built without shading (FEATURES 0x%x)" %
+                        (args.regs, features))
     w, h = regs[REG_OUT_SIZE] & 0xFFFF, regs[REG_OUT_SIZE] >> 16
     board.write_many(writes)  # the last write is CTRL START
     t0 = time.monotonic()

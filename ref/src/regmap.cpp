@@ -99,7 +99,10 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
   return w;
 }
 
-uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max_bp_h, uint32_t max_dim) {
+uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max_bp_h, uint32_t max_dim,
+                           uint32_t features) {
+  const bool has_shade = (features & reg::kFeatureShade) != 0;
+  if ((c.op == Op::Slice && !(features & reg::kFeatureSlice)) || (c.shade && !has_shade)) return reg::kErrFeature;
   const uint32_t sy = (c.dims[0] + c.lanes - 1) / c.lanes;
   if (c.stride_y != sy || c.stride_z != sy * c.dims[1]) return reg::kErrVolume;
   if (c.dims[0] > max_dim || c.dims[1] > max_dim || c.dims[2] > max_dim) return reg::kErrVolume;
@@ -114,6 +117,7 @@ uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max
   if (c.opacity_limit > 65536) return reg::kErrParam;
   if ((c.smooth_k != 0 && c.smooth_k != 3 && c.smooth_k != 5) || c.max_jump == 0) return reg::kErrMode;
   if (c.shade && c.mode != Mode::FirstHit && c.mode != Mode::Composite) return reg::kErrMode;
+  if (!has_shade) return reg::kErrNone;  // the shading registers are not built
   auto out_q14 = [](int32_t v) { return v < -16384 || v > 16384; };
   if (out_q14(c.smooth_thr)) return reg::kErrParam;
   for (int i = 0; i < 3; ++i) {
@@ -141,7 +145,7 @@ std::string register_name(uint32_t addr) {
       {reg::kOutSize, "OUT_SIZE"}, {reg::kSliceOx, "SLICE_OX"}, {reg::kSliceOy, "SLICE_OY"},
       {reg::kSliceOz, "SLICE_OZ"}, {reg::kSliceSx, "SLICE_SX"}, {reg::kSliceSy, "SLICE_SY"},
       {reg::kSliceSz, "SLICE_SZ"}, {reg::kSliceTx, "SLICE_TX"}, {reg::kSliceTy, "SLICE_TY"},
-      {reg::kSliceTz, "SLICE_TZ"}, {reg::kLutAddr, "LUT_ADDR"}, {reg::kLutData, "LUT_DATA"},
+      {reg::kSliceTz, "SLICE_TZ"}, {reg::kFeatures, "FEATURES"}, {reg::kLutAddr, "LUT_ADDR"}, {reg::kLutData, "LUT_DATA"},
       {reg::kCntCycles, "CNT_CYCLES"}, {reg::kCntSamples, "CNT_SAMPLES"}, {reg::kCntLeaps, "CNT_LEAPS"},
       {reg::kCntLeapSteps, "CNT_LEAP_STEPS"}, {reg::kCntEarlyTerm, "CNT_EARLY_TERM"},
       {reg::kCntBundles, "CNT_BUNDLES"}, {reg::kCntStallReq, "CNT_STALL_REQ"},

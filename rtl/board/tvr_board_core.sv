@@ -11,6 +11,8 @@ module tvr_board_core #(
   parameter int unsigned MaxBpH         = 64,
   parameter int unsigned MaxOutstanding = 4,
   parameter int unsigned MaxDimLog2     = 8,     // volume dims up to 2^MaxDimLog2
+  parameter bit          HasShade       = 1'b1,  // tvr_top's shading (normals, Phong)
+  parameter bit          HasSlice       = 1'b1,  // tvr_top's oblique slices
   parameter int unsigned VolDepth       = 4096,  // volume words per bank (P * VolDepth voxels)
   parameter int unsigned VolLatency     = 1,     // tvr_bram_volume read latency: 1 or 2
   parameter int unsigned ClksPerBit     = 50     // clock / baud
@@ -74,7 +76,8 @@ module tvr_board_core #(
 
   tvr_top #(
     .Lanes(Lanes), .BrickLog2(BrickLog2), .MemAddrW(MemAddrW), .MaxBpW(MaxBpW),
-    .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .MaxDimLog2(MaxDimLog2)
+    .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .MaxDimLog2(MaxDimLog2),
+    .HasShade(HasShade), .HasSlice(HasSlice)
   ) u_core (
     .clk_i, .rst_ni,
     .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),

@@ -1,6 +1,8 @@
 // tvr_board_icebreaker: iCEBreaker (iCE40 UP5K) top. The 12 MHz oscillator feeds an
 //   SB_PLL40_PAD (24 MHz core clock); the user button and PLL lock release the reset through
 //   tvr_reset_sync; tvr_board_core (UART bridge, on-chip volume, unchanged tvr_top) runs on it.
+//   The core is built without shading and slices (HasShade / HasSlice = 0) to save area: all
+//   five projections with leaping and the warp remain; the others fail with error 8.
 //   UART on the FTDI's second channel at Baud; LEDs: red = frame done (irq), green = UART.
 //   Pins: constraints/icebreaker.pcf. Twin: none (board plumbing).
 module tvr_board_icebreaker #(
@@ -9,6 +11,8 @@ module tvr_board_icebreaker #(
   parameter int unsigned MaxBpH   = 32,
   parameter int unsigned VolDepth = 4096,
   parameter int unsigned MaxDimLog2 = 5,       // volume dims: 32^3 at most
+  parameter bit          HasShade = 1'b0,
+  parameter bit          HasSlice = 1'b0,
   parameter int unsigned Baud     = 1_000_000
 ) (
   input  logic CLK,      // 12 MHz
@@ -43,7 +47,8 @@ module tvr_board_icebreaker #(
   logic irq, rx_busy, tx_busy;
   tvr_board_core #(
     .Lanes(Lanes), .MemAddrW(16), .MaxBpW(MaxBpW), .MaxBpH(MaxBpH), .MaxOutstanding(4),
-    .MaxDimLog2(MaxDimLog2), .VolDepth(VolDepth), .VolLatency(1), .ClksPerBit(ClkHz / Baud)
+    .MaxDimLog2(MaxDimLog2), .HasShade(HasShade), .HasSlice(HasSlice), .VolDepth(VolDepth),
+    .VolLatency(1), .ClksPerBit(ClkHz / Baud)
   ) u_system (
     .clk_i(clk), .rst_ni(rst_n), .uart_rx_i(RX), .uart_tx_o(TX),
     .irq_o(irq), .rx_busy_o(rx_busy), .tx_busy_o(tx_busy)

@@ -42,3 +42,6 @@ target_link_libraries(tvr_image_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warning
 target_compile_definitions(tvr_image_tests PRIVATE TVR_DATA_DIR="${TVR_DATA_DIR}")
 catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS image)
 catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS slow)
+
+# The reduced core of the iCE40 board (no shading, no slices).
+include(${CMAKE_CURRENT_SOURCE_DIR}/units_lite.cmake)

@@ -59,6 +59,7 @@ TEST_CASE("regmap: addresses and codes equal tvr_pkg.sv", "[rtl]") {
       {"RegSliceOx", r::kSliceOx}, {"RegSliceOy", r::kSliceOy}, {"RegSliceOz", r::kSliceOz},
       {"RegSliceSx", r::kSliceSx}, {"RegSliceSy", r::kSliceSy}, {"RegSliceSz", r::kSliceSz},
       {"RegSliceTx", r::kSliceTx}, {"RegSliceTy", r::kSliceTy}, {"RegSliceTz", r::kSliceTz},
+      {"RegFeatures", r::kFeatures},
       {"RegLutAddr", r::kLutAddr}, {"RegLutData", r::kLutData}, {"RegCntCycles", r::kCntCycles},
       {"RegCntSamples", r::kCntSamples}, {"RegCntLeaps", r::kCntLeaps}, {"RegCntLeapSteps", r::kCntLeapSteps},
       {"RegCntEarlyTerm", r::kCntEarlyTerm}, {"RegCntBundles", r::kCntBundles},
@@ -66,7 +67,7 @@ TEST_CASE("regmap: addresses and codes equal tvr_pkg.sv", "[rtl]") {
       {"RegCntStallOut", r::kCntStallOut}, {"RegCntPixels", r::kCntPixels}, {"IdValue", r::kIdValue},
       {"ErrNone", r::kErrNone}, {"ErrVolume", r::kErrVolume}, {"ErrLine", r::kErrLine},
       {"ErrBasePlane", r::kErrBasePlane}, {"ErrViewport", r::kErrViewport}, {"ErrMode", r::kErrMode},
-      {"ErrAxes", r::kErrAxes}, {"ErrParam", r::kErrParam}, {"LutTf", r::kLutTf}, {"LutSpec", r::kLutSpec},
+      {"ErrAxes", r::kErrAxes}, {"ErrParam", r::kErrParam}, {"ErrFeature", r::kErrFeature}, {"LutTf", r::kLutTf}, {"LutSpec", r::kLutSpec},
       {"LutRsqrt", r::kLutRsqrt}};
   const auto pkg = pkg_localparams();
   for (const auto& [name, value] : want) {

@@ -23,7 +23,7 @@ constexpr uint32_t kWarpM00 = 0x080, kWarpM01 = 0x084, kWarpM10 = 0x088, kWarpM1
 constexpr uint32_t kWarpT0 = 0x090, kWarpT1 = 0x094, kOutSize = 0x098;
 constexpr uint32_t kSliceOx = 0x0A0, kSliceOy = 0x0A4, kSliceOz = 0x0A8;
 constexpr uint32_t kSliceSx = 0x0AC, kSliceSy = 0x0B0, kSliceSz = 0x0B4;
-constexpr uint32_t kSliceTx = 0x0B8, kSliceTy = 0x0BC, kSliceTz = 0x0C0;
+constexpr uint32_t kSliceTx = 0x0B8, kSliceTy = 0x0BC, kSliceTz = 0x0C0, kFeatures = 0x0C4;
 constexpr uint32_t kLutAddr = 0x0D0, kLutData = 0x0D4;
 constexpr uint32_t kCntCycles = 0x100, kCntSamples = 0x104, kCntLeaps = 0x108, kCntLeapSteps = 0x10C;
 constexpr uint32_t kCntEarlyTerm = 0x110, kCntBundles = 0x114, kCntStallReq = 0x118;
@@ -41,7 +41,10 @@ constexpr uint32_t kLutTf = 0, kLutSpec = 1, kLutRsqrt = 2;
 
 // STATUS error codes (tvr_pkg Err*).
 constexpr uint32_t kErrNone = 0, kErrVolume = 1, kErrLine = 2, kErrBasePlane = 3, kErrViewport = 4;
-constexpr uint32_t kErrMode = 5, kErrAxes = 6, kErrParam = 7;
+constexpr uint32_t kErrMode = 5, kErrAxes = 6, kErrParam = 7, kErrFeature = 8;
+// FEATURES bits: the parts of the core the build has (tvr_top HasShade, HasSlice).
+constexpr uint32_t kFeatureShade = 1u << 0, kFeatureSlice = 1u << 1;
+constexpr uint32_t kFeaturesAll = kFeatureShade | kFeatureSlice;
 }  // namespace reg
 
 struct RegWrite {
@@ -55,10 +58,12 @@ struct RegWrite {
 std::vector<RegWrite> register_writes(const FrameConfig& cfg);
 
 // The STATUS error code tvr_csr reports for the registers of cfg with a build of
-// max_bp_w x max_bp_h and dims up to max_dim: the code of the first failing check in FrameConfig::validate()'s order
-// among those the registers can express; 0 when none fails.
+// max_bp_w x max_bp_h, dims up to max_dim and the parts in features (FEATURES bits): 8 when
+// the frame needs a part the build leaves out, else the code of the first failing check in
+// FrameConfig::validate()'s order among those the registers can express (a left-out part's
+// registers are not checked); 0 when none fails.
 uint32_t config_error_code(const FrameConfig& cfg, uint32_t max_bp_w = 512, uint32_t max_bp_h = 512,
-                           uint32_t max_dim = 256);
+                           uint32_t max_dim = 256, uint32_t features = reg::kFeaturesAll);
 
 // A register's name ("MODE", "CNT_SAMPLES"), "" for an unknown address.
 std::string register_name(uint32_t addr);
