@@ -32,6 +32,7 @@ const Flag kFlags[] = {
     {"--spacing", "sx,sy,sz", Scope::Any, "voxel spacing, overrides the header (positive)"},
     {"--window-level", "W,L|PRESET", Scope::Any, "16-bit to 8-bit window: W,L or ct-bone, ct-soft, ct-lung, mr, auto"},
     {"--endian", "little|big", Scope::Volume, "raw 16-bit byte order"},
+    {"--downsample", "N", Scope::Any, "average N x N x N voxel blocks into one, 1..16 (small builds)"},
     {"--vrp", "x,y,z", Scope::Render, "view reference point, world (default: the volume centre)"},
     {"--vpn", "x,y,z", Scope::Render, "view-plane normal, towards the viewer (default 0,0,1)"},
     {"--vup", "x,y,z", Scope::Render, "view-up vector (default 0,1,0)"},
@@ -124,6 +125,8 @@ void apply(const std::string& flag, const std::string& v, CliOptions& o) {
     } else {
       throw UsageError(choice_error(flag, v, "W,L, ct-bone, ct-soft, ct-lung, mr, auto"));
     }
+  } else if (flag == "--downsample") {
+    o.volume.downsample = int(parse_int(flag, v, 1, 16));
   } else if (flag == "--endian") {
     if (v == "little") o.volume.big_endian = false;
     else if (v == "big") o.volume.big_endian = true;

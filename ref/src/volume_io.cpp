@@ -350,7 +350,32 @@ Volume load_volume(const std::string& source, const VolumeOptions& options) {
     vol.spacing = *options.spacing;
   }
   vol.name = source;
-  return vol;
+  return downsample(vol, options.downsample);
+}
+
+Volume downsample(const Volume& v, int n) {
+  if (n < 1) throw Error(v.name + ": downsampling factor " + std::to_string(n) + " is below 1");
+  if (n == 1) return v;
+  Volume out;
+  out.name = v.name;
+  for (int a = 0; a < 3; ++a) {
+    out.dims[a] = (v.dims[a] + n - 1) / n;
+    out.spacing[a] = v.spacing[a] * n;
+  }
+  out.data.resize(out.size());
+  for (int z = 0; z < out.nz(); ++z)
+    for (int y = 0; y < out.ny(); ++y)
+      for (int x = 0; x < out.nx(); ++x) {
+        uint32_t sum = 0, count = 0;
+        for (int zz = z * n; zz < std::min((z + 1) * n, v.nz()); ++zz)
+          for (int yy = y * n; yy < std::min((y + 1) * n, v.ny()); ++yy)
+            for (int xx = x * n; xx < std::min((x + 1) * n, v.nx()); ++xx) {
+              sum += v.at(xx, yy, zz);
+              ++count;
+            }
+        out.data[size_t(x) + size_t(out.nx()) * (size_t(y) + size_t(out.ny()) * z)] = uint8_t((sum + count / 2) / count);
+      }
+  return out;
 }
 
 }  // namespace tvr

@@ -509,3 +509,30 @@ TEST_CASE("volume: the real engine CT, MRI head and brainsmall.den", "[ref][slow
     CHECK(corr > 0.9);  // measured: 0.977
   }
 }
+
+TEST_CASE("volume: downsample averages blocks, the last ones partial, and scales the spacing", "[ref]") {
+  tvr::Volume v;
+  v.name = "ramp";
+  v.dims = {3, 3, 3};
+  v.spacing = {1.0, 2.0, 0.5};
+  v.data.resize(27);
+  for (int i = 0; i < 27; ++i) v.data[size_t(i)] = uint8_t(i * 9);  // (x, y, z) -> 9 (x + 3y + 9z)
+  const tvr::Volume d = tvr::downsample(v, 2);
+  CHECK(d.dims == std::array<int, 3>{2, 2, 2});
+  CHECK(d.spacing == std::array<double, 3>{2.0, 4.0, 1.0});
+  // Block (0,0,0): x, y, z in {0, 1}: mean of 9 (x + 3y + 9z) = 9 * 6.5 = 58.5 -> (468 + 4) / 8 = 59.
+  CHECK(d.at(0, 0, 0) == 59);
+  // Block (1,1,1) is the single voxel (2,2,2).
+  CHECK(d.at(1, 1, 1) == v.at(2, 2, 2));
+  // Block (1,0,0): x = 2, y, z in {0, 1}: 9 (2 + 3y + 9z), mean 9 * 8 = 72.
+  CHECK(d.at(1, 0, 0) == 72);
+  CHECK(tvr::downsample(v, 1).data == v.data);
+  CHECK_THROWS_WITH(tvr::downsample(v, 0), Catch::Contains("ramp") && Catch::Contains("below 1"));
+  // Through load_volume, as --downsample gives it.
+  tvr::VolumeOptions opt;
+  opt.phantom = true;
+  opt.downsample = 4;
+  const tvr::Volume s = tvr::load_volume("sphere:32", opt);
+  CHECK(s.dims == std::array<int, 3>{8, 8, 8});
+  CHECK(s.data == tvr::downsample(tvr::make_phantom("sphere:32"), 4).data);
+}

@@ -2,7 +2,8 @@
 // base plane up to 32 x 32, dims up to 32: the core of the iCE40 board), through the frame
 // runner (tb/sim_run.h): every projection with and without leaping equals the reference; a
 // frame that needs a left-out part fails at once with error 8, as config_error_code() says;
-// FEATURES reads 0 and the left-out registers take writes and read 0.
+// FEATURES reads 0 and the left-out registers take writes and read 0. Real data: the engine CT
+// and the brain MRI downsampled by 12 (22x22x10, 22x22x10) to fit dims <= 32.
 #include <catch2/catch.hpp>
 
 #include "Vtvr_top_lite.h"
@@ -65,6 +66,19 @@ TEST_CASE("top lite: every projection, with and without leaping, equals the refe
     check_frame(m[1] + ", leaping", make(with(with(kHead, m), {"--azimuth", "30", "--elevation", "20"})));
     check_frame(m[1] + ", no leaping", make(with(with(kHead, m), {"--azimuth", "-25", "--no-leap"})));
   }
+}
+
+TEST_CASE("top lite: the real CT and MRI, downsampled to fit, render like the reference", "[rtl]") {
+  const std::string engine = std::string(TVR_DATA_DIR) + "/engine.256x256x110";
+  const std::string brain = std::string(TVR_DATA_DIR) + "/brain.256x256x109";
+  const std::vector<std::vector<std::string>> modes = {
+      {"--mode", "firsthit", "--threshold", "80"}, {"--mode", "average"}, {"--mode", "mip"},
+      {"--mode", "minip"}, {"--mode", "composite", "--tf", "ct-bone"}};
+  const std::vector<std::string> head = {"render", engine, "--downsample", "12", "--viewport", "32x32",
+                                         "--azimuth", "40", "--elevation", "25"};
+  for (const auto& m : modes) check_frame("engine / 12, " + m[1], make(with(head, m)));
+  check_frame("brain / 12, mip", make({"render", brain, "--downsample", "12", "--viewport", "32x32", "--mode", "mip",
+                                       "--vpn", "1,0,0.3", "--vup", "0,0,1"}));
 }
 
 TEST_CASE("top lite: shading or a slice ends the frame at once with error 8", "[rtl]") {

@@ -1,8 +1,8 @@
 # The reduced core of the iCE40 board (rtl/board/tvr_board_icebreaker.sv): tvr_top without
 # shading and slices (HasShade = HasSlice = 0), P = 1, base plane up to 32 x 32, dims up to 32.
-# Verilated once; tvr_lite_tests (test_top_lite.cpp) renders frames through the testbench's
-# frame runner (tb/sim_run.h) against the reference. Included by tests/rtl/CMakeLists.txt
-# after the testbench; ctest prefix "rtl/".
+# Verilated once; tvr_lite_tests (test_top_lite.cpp) renders phantoms and the real volumes
+# (downsampled to fit) through the testbench's frame runner (tb/sim_run.h) against the
+# reference. Included by tests/rtl/CMakeLists.txt after the testbench; ctest prefix "rtl/".
 set(TVR_LITE_MEM_ADDR_W 24)   # as tb/ has it
 set(TVR_LITE_MAX_BP 32)
 set(TVR_LITE_MAX_DIM_LOG2 5)
@@ -11,7 +11,8 @@ add_executable(tvr_lite_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_CURRENT
                ${CMAKE_SOURCE_DIR}/tb/sim.cpp ${CMAKE_SOURCE_DIR}/tb/mem_model.cpp)
 target_include_directories(tvr_lite_tests PRIVATE ${CMAKE_SOURCE_DIR}/tb)
 target_compile_definitions(tvr_lite_tests PRIVATE TVR_MEM_ADDR_W=${TVR_LITE_MEM_ADDR_W}
-  TVR_LITE_MAX_BP=${TVR_LITE_MAX_BP} TVR_LITE_MAX_DIM_LOG2=${TVR_LITE_MAX_DIM_LOG2})
+  TVR_LITE_MAX_BP=${TVR_LITE_MAX_BP} TVR_LITE_MAX_DIM_LOG2=${TVR_LITE_MAX_DIM_LOG2}
+  TVR_DATA_DIR="${TVR_DATA_DIR}")
 target_link_libraries(tvr_lite_tests PRIVATE tvr_ref Catch2::Catch2 tvr_warnings)
 target_compile_options(tvr_lite_tests PRIVATE -Wno-unused-parameter)
 verilate(tvr_lite_tests PREFIX Vtvr_top_lite TOP_MODULE tvr_top TRACE_FST

@@ -41,6 +41,7 @@ struct VolumeOptions {
   std::optional<std::string> preset;             // --window-level preset name, e.g. ct-bone
   bool big_endian = false;                       // raw 16-bit byte order (--endian big)
   bool phantom = false;                          // `source` names a phantom, not a file
+  int downsample = 1;                            // --downsample N: N x N x N blocks averaged
 };
 
 // Loads `source`: a file (raw with options or NAME.XxYxZ naming, .nrrd/.nhdr, .mhd/.mha, .den)
@@ -49,8 +50,13 @@ struct VolumeOptions {
 // Samples other than uint8 are mapped to 8 bits by window_level_map() with the window given
 // (window_level W,L, or a preset: ct-bone 2000,500; ct-soft 400,40; ct-lung 1500,-600;
 // mr or auto: auto_window_level()); with none given, auto_window_level(). uint8 samples are kept
-// as they are unless a window is given. Formats and errors: ref/README.md, "Volume input".
+// as they are unless a window is given. Then downsample(options.downsample). Formats and errors: ref/README.md, "Volume input".
 Volume load_volume(const std::string& source, const VolumeOptions& options);
+
+// Every n x n x n block of v (the last ones partial) averaged into one voxel: dims
+// ceil(d / n), value (sum + count/2) / count, spacing * n. n = 1 returns v. For builds with
+// small volume memories (the iCE40 board: dims up to 32). Throws tvr::Error for n < 1.
+Volume downsample(const Volume& v, int n);
 
 // The built-in phantoms (phantom.cpp): "shepp-logan", "sphere", "box", "torus", "slab",
 // optionally ":SIZE" (default 64); throws tvr::Error on an unknown name or size.
