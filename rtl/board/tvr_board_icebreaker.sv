@@ -9,7 +9,7 @@ module tvr_board_icebreaker #(
   parameter int unsigned Lanes    = 1,
   parameter int unsigned MaxBpW   = 32,
   parameter int unsigned MaxBpH   = 32,
-  parameter int unsigned VolDepth = 4096,
+  parameter int unsigned VolDepth = 8192,   // 8 K voxels: the engine CT downsampled by 12 fits
   parameter int unsigned MaxDimLog2 = 5,       // volume dims: 32^3 at most
   parameter bit          HasShade = 1'b0,
   parameter bit          HasSlice = 1'b0,
