@@ -40,17 +40,20 @@ add_custom_command(OUTPUT ${_gate_net}
 
 # The model library only: the Verilator runtime comes from the RTL model's verilate() below.
 # Yosys names every net; the lint and style warnings say nothing about the design, and
-# UNOPTFLAT only that a bus of the netlist feeds back into itself bit by bit. -fno-dfg:
-# Verilator 5.006's DFG optimiser miscompiles the gate netlist (in tvr_addr_unit an XOR of
-# two settled nets comes out wrong: address bit 23 stuck at 1; iverilog and Yosys `sat` on the
-# same netlist give the right value), so the netlist model reads outside the volume. Its own
-# make -j 2 (the jobserver of the outer make does not reach a custom command).
+# UNOPTFLAT only that a bus of the netlist feeds back into itself bit by bit. -O0: Verilator
+# 5.006's own optimisations miscompile the gate netlist. With DFG on, an XOR of two settled
+# nets in tvr_addr_unit came out wrong (address bit 23 stuck at 1, reads outside the volume);
+# with -fno-dfg, bit 31 of tvr_shade_normal's polygon sum (sum_q + cr, an ABC adder whose bus
+# reads its own bit 0, scheduled as a loop) came out flipped: 52 of 256 pixels of first hit +
+# Phong wrong. Yosys `sat` on the same netlist gives the RTL's values, and so does Verilator
+# with -O0 (all of gate/top). Its own make -j 2 (the jobserver of the outer make does not
+# reach a custom command).
 get_filename_component(_gate_vbin_dir ${VERILATOR_BIN} DIRECTORY)
 find_program(TVR_VERILATOR verilator HINTS ${_gate_vbin_dir} REQUIRED)
 add_custom_command(OUTPUT ${_gate_lib} ${_gate_mdir}/Vboard_gate.h
   COMMAND ${CMAKE_COMMAND} -E env --unset=MAKEFLAGS --unset=MFLAGS --unset=MAKELEVEL
           ${TVR_VERILATOR} --cc --build -j 2 --prefix Vboard_gate --top-module tvr_board_core
-          --Mdir ${_gate_mdir} --compiler gcc -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT -fno-dfg
+          --Mdir ${_gate_mdir} --compiler gcc -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT -O0
           --output-split 20000 --output-split-cfuncs 2000
           -MAKEFLAGS CXX=${CMAKE_CXX_COMPILER} -MAKEFLAGS OPT_FAST=-O1 -MAKEFLAGS OPT_SLOW=-O1
           -MAKEFLAGS OPT_GLOBAL=-O1 ${_gate_net}

@@ -1,7 +1,7 @@
 # The gate-level debug bench of tvr_top alone (no UART; the board-level check is
 # units_gate.cmake): Yosys makes a generic-gate netlist of tvr_top (scripts/gate_check.sh
 # --netlist --top tvr_top), a custom command verilates it into a static library with FST
-# tracing (-fno-dfg: see units_gate.cmake; -O0: the frames are tiny, the compile is not),
+# tracing (Verilator -O0: see units_gate.cmake; C++ -O0: the frames are tiny, the compile is not),
 # verilate() builds the RTL of the same parameters, and tvr_gate_top_tests (test_gate_top.cpp)
 # renders frames on both through tb/sim_run.h. Included by units_gate.cmake only when
 # TVR_GATE_CHECK is ON; ctest gate/top.
@@ -30,7 +30,7 @@ add_custom_command(OUTPUT ${_gtop_net}
 add_custom_command(OUTPUT ${_gtop_lib} ${_gtop_mdir}/Vgate_top_net.h
   COMMAND ${CMAKE_COMMAND} -E env --unset=MAKEFLAGS --unset=MFLAGS --unset=MAKELEVEL
           ${TVR_VERILATOR} --cc --build -j 2 --trace-fst --prefix Vgate_top_net --top-module tvr_top
-          --Mdir ${_gtop_mdir} --compiler gcc -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT -fno-dfg
+          --Mdir ${_gtop_mdir} --compiler gcc -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT -O0
           --output-split 20000 --output-split-cfuncs 2000
           -MAKEFLAGS CXX=${CMAKE_CXX_COMPILER} -MAKEFLAGS OPT_FAST=-O0 -MAKEFLAGS OPT_SLOW=-O0
           -MAKEFLAGS OPT_GLOBAL=-O1 ${_gtop_net}
