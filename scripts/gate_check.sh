@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# gate_check.sh: the gate-level check. Yosys 0.23 synthesises a small build of tvr_board_core
-# (UART bridge, on-chip volume, tvr_top; parameters in tests/rtl/units_gate.cmake: P = 2,
-# MaxBp 32x32, MaxDimLog2 5, 2048 words per bank, 4 clocks per UART bit) to generic gates
-# ($_AND_, $_XOR_, $_DFF_PN0_, ...; the RAMs stay memories, as block RAM would) and writes
-# the netlist as Verilog. The build (units_gate.cmake) verilates netlist and RTL into one
-# bench, tvr_gate_tests (tests/rtl/test_uart_bridge.cpp with TVR_BOARD_GATE): phantom volumes
-# loaded and frames rendered over the modelled UART on both models (first hit + Phong with
-# polygon and gradient normals, MIP, composite, average, an oblique trilinear slice); the
-# netlist pixels must equal the RTL pixels, and those the reference. The sources are what
-# rtl/rtl.f and rtl/board/board.f name when the build runs.
-#   scripts/gate_check.sh [BUILD_DIR]   build tvr_gate_tests in BUILD_DIR (default build/,
-#                                       configured if needed) and run it (ctest gate/board)
+# gate_check.sh: the gate-level check. Yosys 0.23 synthesises a small build to generic gates
+# ($_AND_, $_XOR_, $_DFF_PN0_, ...; the RAMs stay memories, as block RAM would) and writes the
+# netlist as Verilog; Verilator simulates it beside the RTL of the same build, frame by frame.
+# Two builds: tvr_top alone (tests/rtl/units_gate_top.cmake: P = 1, MaxBp 16x16, MaxDimLog2 5;
+# bench tvr_gate_top_tests, test_gate_top.cpp: MIP and first hit with and without leaping, first
+# hit + Phong, an axial slice; part of `make test` as gate/top), and tvr_board_core
+# (units_gate.cmake: UART bridge, on-chip volume, tvr_top, P = 2, MaxBp 32x32, 2048 words per
+# bank, 4 clocks per UART bit; bench tvr_gate_tests, test_uart_bridge.cpp with TVR_BOARD_GATE:
+# phantoms loaded and frames rendered over the modelled UART; gate/board, only with
+# -DTVR_GATE_BOARD=ON). The netlist pixels must equal the RTL pixels, and those the reference.
+# The sources are what rtl/rtl.f and rtl/board/board.f name when the build runs.
+#   scripts/gate_check.sh [--board] [BUILD_DIR]
+#                                       build the tvr_top netlist bench tvr_gate_top_tests in
+#                                       BUILD_DIR (default build/, configured if needed) and run
+#                                       it (ctest gate/top); --board: the tvr_board_core bench
+#                                       tvr_gate_tests instead (gate/board; ~1 h)
 #   scripts/gate_check.sh --netlist OUT.v [--top MODULE] [--noshare] Name=Value...
 #                                       the synthesis only (the build's custom command);
 #                                       top tvr_board_core unless --top (tvr_top alone:
@@ -62,12 +66,13 @@ if [ "${1:-}" = "--netlist" ]; then
   exit 0
 fi
 
+bench=tvr_gate_top_tests
+if [ "${1:-}" = "--board" ]; then bench=tvr_gate_tests; shift; fi
 bdir="${1:-$ROOT/build}"
 if [ ! -f "$bdir/CMakeCache.txt" ]; then
   cmake -S "$ROOT" -B "$bdir" -DCMAKE_BUILD_TYPE=Release > /dev/null
 fi
-echo "gate_check: building tvr_gate_tests in $bdir (netlist, two models, bench)"
-cmake --build "$bdir" -j "${JOBS:-2}" --target tvr_gate_tests
+echo "gate_check: building $bench in $bdir (netlist, two models, bench)"
+cmake --build "$bdir" -j "${JOBS:-2}" --target "$bench"
 echo "gate_check: netlist vs RTL vs reference"
-exe="$bdir/tests/rtl/tvr_gate_tests"
-"$exe" --durations yes
+"$bdir/tests/rtl/$bench" --durations yes

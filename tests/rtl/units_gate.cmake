@@ -1,13 +1,17 @@
-# The gate-level check (scripts/gate_check.sh): tvr_board_core of the build below is
-# synthesised by Yosys (a custom command), the netlist verilated by a second custom command
-# into a static library (verilator --build: its file list is known only after Yosys ran), and
-# the bench tvr_gate_tests (test_uart_bridge.cpp with TVR_BOARD_GATE) runs RTL and netlist
-# side by side; ctest gate/board runs it. Part of `all` unless TVR_GATE_CHECK is OFF (Yosys
-# and the netlist model take minutes, and run again whenever a file of rtl.f or board.f changes).
+# The gate-level checks (scripts/gate_check.sh). Two benches:
+# - gate/top (units_gate_top.cmake, TVR_GATE_CHECK, ON by default, so `make test` runs it):
+#   the netlist of tvr_top alone, P = 1, against its RTL on five small frames;
+# - gate/board (below, TVR_GATE_BOARD, OFF by default: its -O0 netlist model takes ~35 min to
+#   build and its UART frames ~20 min to run): tvr_board_core of the build below is
+#   synthesised by Yosys (a custom command), the netlist verilated by a second custom command
+#   into a static library (verilator --build: its file list is known only after Yosys ran), and
+#   the bench tvr_gate_tests (test_uart_bridge.cpp with TVR_BOARD_GATE) runs RTL and netlist
+#   side by side over the modelled UART (`scripts/gate_check.sh --board`).
 # Included by units_board.cmake, which has read _board_core_sources and _board_sources.
 
-option(TVR_GATE_CHECK "Build the gate-level check (tvr_gate_tests) with everything else" OFF)
-if(TVR_GATE_CHECK)
+option(TVR_GATE_CHECK "Build and test the gate netlist of tvr_top (gate/top)" ON)
+option(TVR_GATE_BOARD "Build and test the gate netlist of tvr_board_core (gate/board)" OFF)
+if(TVR_GATE_BOARD)
   set(_gate_in_all "")
 else()
   set(_gate_in_all EXCLUDE_FROM_ALL)
@@ -33,7 +37,7 @@ set(_gate_mdir ${_gate_dir}/vboard_gate)
 set(_gate_lib ${_gate_mdir}/Vboard_gate__ALL.a)
 
 add_custom_command(OUTPUT ${_gate_net}
-  COMMAND ${CMAKE_SOURCE_DIR}/scripts/gate_check.sh --netlist ${_gate_net} ${_gate_params}
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/gate_check.sh --netlist ${_gate_net} --noshare ${_gate_params}
   DEPENDS ${_board_core_sources} ${_board_sources} ${CMAKE_SOURCE_DIR}/scripts/gate_check.sh
           ${CMAKE_SOURCE_DIR}/scripts/synth_common.sh
   COMMENT "Yosys: generic-gate netlist of tvr_board_core (${_gate_params})" VERBATIM)
@@ -79,14 +83,13 @@ verilate(tvr_gate_tests PREFIX Vboard_rtl TOP_MODULE tvr_board_core
   VERILATOR_ARGS -Wall ${_gate_gparams}
   OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 
-# ctest gate/board (only with TVR_GATE_CHECK=ON): builds the above (Yosys, both models) and
-# runs the bench.
-if(TVR_GATE_CHECK)
-  add_test(NAME gate/board COMMAND ${CMAKE_SOURCE_DIR}/scripts/gate_check.sh ${CMAKE_BINARY_DIR})
+# ctest gate/board (only with TVR_GATE_BOARD=ON) runs the bench built above.
+if(TVR_GATE_BOARD)
+  add_test(NAME gate/board COMMAND tvr_gate_tests --durations yes)
   set_tests_properties(gate/board PROPERTIES LABELS "rtl;gate;slow" TIMEOUT 1500)
 endif()
 
-# The debug bench of tvr_top alone (no UART): units_gate_top.cmake.
+# The bench of tvr_top alone (no UART): units_gate_top.cmake.
 if(TVR_GATE_CHECK)
   include(${CMAKE_CURRENT_LIST_DIR}/units_gate_top.cmake)
 endif()

@@ -1,16 +1,16 @@
-# The gate-level debug bench of tvr_top alone (no UART; the board-level check is
-# units_gate.cmake): Yosys makes a generic-gate netlist of tvr_top (scripts/gate_check.sh
+# The gate-level check of tvr_top alone (no UART; the board-level one is units_gate.cmake): Yosys makes a generic-gate netlist of tvr_top (scripts/gate_check.sh
 # --netlist --top tvr_top), a custom command verilates it into a static library with FST
 # tracing (Verilator -O0: see units_gate.cmake; C++ -O0: the frames are tiny, the compile is not),
 # verilate() builds the RTL of the same parameters, and tvr_gate_top_tests (test_gate_top.cpp)
-# renders frames on both through tb/sim_run.h. Included by units_gate.cmake only when
-# TVR_GATE_CHECK is ON; ctest gate/top.
+# renders frames on both through tb/sim_run.h. Included by units_gate.cmake when TVR_GATE_CHECK
+# is ON (the default); ctest gate/top.
 
 # The one place the parameters of this build are set (MemAddrW as tb/ has it).
 set(TVR_GATE_TOP_MEM_ADDR_W 24)
 set(_gtop_params Lanes=1 MaxBpW=16 MaxBpH=16 MaxDimLog2=5 MemAddrW=${TVR_GATE_TOP_MEM_ADDR_W} MaxOutstanding=4)
-# Netlist options of gate_check.sh (--noshare: no Yosys `share` pass).
-set(TVR_GATE_TOP_FLOW "" CACHE STRING "gate_check.sh options for the tvr_top netlist (e.g. --noshare)")
+# Netlist options of gate_check.sh. --noshare: Yosys 0.23's `share` pass builds false logic
+# loops in tvr_leap_traverser (scripts/lint.sh runs 0.23 with -noshare for the same reason).
+set(TVR_GATE_TOP_FLOW "--noshare" CACHE STRING "gate_check.sh options for the tvr_top netlist")
 separate_arguments(_gtop_flow UNIX_COMMAND "${TVR_GATE_TOP_FLOW}")
 set(_gtop_gparams "")
 foreach(_kv IN LISTS _gtop_params)
