@@ -1,20 +1,25 @@
 // tvr_leap_traverser: walks each bundle of P rays along the ray template, leaping empty bricks
-//   (ref/README.md sections 4-5). Holds the template RAMs tpl_a/tpl_b (Steps x 10), the crossing
-//   tables cross_a/cross_b (Steps + 1 x 9, written by tvr_template_gen; Steps = 2^MaxDimLog2,
-//   the longest ray), the brick map (written by
-//   tvr_brick_scan, read synchronously) and the prefix count pc[257] of TF alpha > 0 (built by
-//   prep_i from the alpha bits of the TF LUT writes, 257 cycles).
+//   (ref/README.md sections 4-5). Every table is a RAM read synchronously, a copy per reader,
+//   so that it maps to block RAM: the template tpl_a/tpl_b (Steps x 10) and the crossing tables
+//   cross_a/cross_b (Steps x 9; entry Steps = Nk), written by tvr_template_gen (Steps =
+//   2^MaxDimLog2, the longest ray); the brick map (written by tvr_brick_scan); nz[256], the next
+//   TF entry with alpha > 0 (composite), built by prep_i from the alpha bits of the TF LUT
+//   writes (257 cycles).
 //   in : bundle (i_lo, j, alive lanes, last) from tvr_ray_dispatch, valid/ready
 //   out: SAMPLE / LEAP / END beats (tvr_pkg::ray_beat_t + lane mask + alive lanes) through a
 //        skid register to tvr_addr_unit.
 //   Structure (all stages valid/ready, one item per cycle):
-//     set-up    the next bundle's interval [s_start, s_end) from four crossing reads, while the
-//               current bundle walks;
+//     set-up    the next bundle while the current one walks, in three stages: its interval
+//               [s_start, s_end) from four crossing reads; the offsets at s_start; the
+//               crossing steps of the first a and b brick boundaries;
 //     generator one segment per cycle: a brick run (every lane inside, leaping on: steps s ..
-//               s_next-1 up to the next brick boundary), a single step, or the bundle's END;
-//               the brick map is read (both bricks) as the segment is registered;
-//     check     the data-only part of "empty" (firsthit, average, composite via pc[]);
-//     walker    per segment: a LEAP beat (1 cycle), its SAMPLE beats (1 per cycle), or END.
+//               s_next-1 up to the next brick boundary), a single step, or the bundle's END.
+//               Per axis the next boundary's crossing step is kept in a register and the one
+//               after it read ahead, so s_next is a minimum of registers; the template is
+//               read at the new s, the brick map (both bricks) as the segment is registered;
+//     check     the data-only part of "empty" (firsthit, average; composite via nz[]);
+//     walker    per segment: a LEAP beat (1 cycle), its SAMPLE beats (1 per cycle; the
+//               template read a step ahead), or END.
 //   So a leap over one brick costs 1 cycle, a walk 1 cycle per step, a bundle 1 cycle (END)
 //   on top, set-up hidden. When the feedback says every lane is done the walker ends the
 //   bundle at once and the segments already made for it are dropped in the same cycle.
@@ -33,7 +38,7 @@ module tvr_leap_traverser #(
   input  logic                 rst_ni,
   input  tvr_pkg::cfg_t        cfg_i,
   input  tvr_pkg::lut_wr_t     lut_wr_i,
-  input  logic                 prep_i,         // frame start: build pc, restart bundle count
+  input  logic                 prep_i,         // frame start: build nz, restart bundle count
   output logic                 prep_done_o,    // pulse
   // table writes
   input  logic                 tpl_we_i,
@@ -76,50 +81,63 @@ module tvr_leap_traverser #(
   localparam int unsigned BmDepth = 1 << BmAddrW;
   localparam int unsigned OutW = tvr_pkg::RayBeatW + 2 * Lanes;
   // A ray has at most Steps steps and |offset| <= Steps - 1, so the crossing entries above
-  // Steps all equal cross[Steps] = Nk: reads clamp to Steps, writes above it are dropped.
+  // Steps all equal cross[Steps] = Nk: reads clamp to Steps, writes from Steps up are dropped.
   localparam int unsigned Steps = 1 << MaxDimLog2;
   localparam int unsigned StepW = MaxDimLog2;
   localparam int unsigned CrossW = MaxDimLog2 + 1;   // crossing-table address: 0 .. Steps
 
   // ---------------------------------------------------------------- tables
-  // Template and crossing tables are small and read asynchronously; each reader has its own
-  // copy (generator, walker; set-up in / out), all written by the same ports.
-  logic [9:0]  tpl_a_g_q [Steps];       // generator
+  // Every table is a RAM with one synchronous read port per reader (a copy each, all written
+  // by the same ports), so that it maps to block RAM. A crossing table holds entries
+  // 0 .. Steps-1; entry Steps is Nk (as every entry above the largest offset), given by a flag
+  // read beside the data.
+  logic [9:0]  tpl_a_s_q [Steps];     // set-up: offsets at s_start
+  logic [9:0]  tpl_b_s_q [Steps];
+  logic [9:0]  tpl_a_g_q [Steps];     // generator: offsets at the next segment's s
   logic [9:0]  tpl_b_g_q [Steps];
-  logic [9:0]  tpl_a_w_q [Steps];       // walker
+  logic [9:0]  tpl_a_w_q [Steps];     // walker: offsets at the next step of a run
   logic [9:0]  tpl_b_w_q [Steps];
-  logic [8:0]  cross_a_g_q [Steps + 1]; // generator: brick boundaries
-  logic [8:0]  cross_b_g_q [Steps + 1];
-  logic [8:0]  cross_a_i_q [Steps + 1]; // set-up: s_in
-  logic [8:0]  cross_b_i_q [Steps + 1];
-  logic [8:0]  cross_a_o_q [Steps + 1]; // set-up: s_out
-  logic [8:0]  cross_b_o_q [Steps + 1];
-  logic [15:0] bm_q [BmDepth];    // brick map {max, min} at {bz, by, bx}, read synchronously
-  logic [8:0]  pc_q [257];
+  logic [8:0]  cross_a_i_q [Steps];   // set-up: s_in
+  logic [8:0]  cross_b_i_q [Steps];
+  logic [8:0]  cross_a_o_q [Steps];   // set-up: s_out
+  logic [8:0]  cross_b_o_q [Steps];
+  logic [8:0]  cross_a_s_q [Steps];   // set-up: the first brick boundary
+  logic [8:0]  cross_b_s_q [Steps];
+  logic [8:0]  cross_a_g_q [Steps];   // generator: the boundary after the current one
+  logic [8:0]  cross_b_g_q [Steps];
+  logic [15:0] bm_q [BmDepth];       // brick map {max, min} at {bz, by, bx}
+  logic [8:0]  nz_lo_q [256];        // composite: nz[v] = the smallest u >= v with TF alpha[u] > 0,
+  logic [8:0]  nz_hi_q [256];        //   else 256 (a copy per brick of a run)
   logic [255:0] alpha_nz_q;
 
-  // Template writes come for s < Nk <= Steps only; crossing writes are kept up to Steps.
-  logic [StepW-1:0] tpl_waddr;
+  // Template writes come for s < Nk <= Steps only; crossing writes are kept below Steps.
+  logic [StepW-1:0] tpl_waddr, cross_a_waddr, cross_b_waddr;
   logic             cross_a_keep, cross_b_keep;
-  assign tpl_waddr    = tpl_addr_i[StepW-1:0];
-  assign cross_a_keep = cross_a_addr_i <= 9'(Steps);
-  assign cross_b_keep = cross_b_addr_i <= 9'(Steps);
+  assign tpl_waddr     = tpl_addr_i[StepW-1:0];
+  assign cross_a_waddr = cross_a_addr_i[StepW-1:0];
+  assign cross_b_waddr = cross_b_addr_i[StepW-1:0];
+  assign cross_a_keep  = cross_a_addr_i < 9'(Steps);
+  assign cross_b_keep  = cross_b_addr_i < 9'(Steps);
   always_ff @(posedge clk_i) begin
     if (tpl_we_i) begin
+      tpl_a_s_q[tpl_waddr] <= tpl_a_i;
+      tpl_b_s_q[tpl_waddr] <= tpl_b_i;
       tpl_a_g_q[tpl_waddr] <= tpl_a_i;
       tpl_b_g_q[tpl_waddr] <= tpl_b_i;
       tpl_a_w_q[tpl_waddr] <= tpl_a_i;
       tpl_b_w_q[tpl_waddr] <= tpl_b_i;
     end
     if (cross_a_we_i && cross_a_keep) begin
-      cross_a_g_q[cross_a_addr_i[CrossW-1:0]] <= cross_data_i;
-      cross_a_i_q[cross_a_addr_i[CrossW-1:0]] <= cross_data_i;
-      cross_a_o_q[cross_a_addr_i[CrossW-1:0]] <= cross_data_i;
+      cross_a_i_q[cross_a_waddr] <= cross_data_i;
+      cross_a_o_q[cross_a_waddr] <= cross_data_i;
+      cross_a_s_q[cross_a_waddr] <= cross_data_i;
+      cross_a_g_q[cross_a_waddr] <= cross_data_i;
     end
     if (cross_b_we_i && cross_b_keep) begin
-      cross_b_g_q[cross_b_addr_i[CrossW-1:0]] <= cross_data_i;
-      cross_b_i_q[cross_b_addr_i[CrossW-1:0]] <= cross_data_i;
-      cross_b_o_q[cross_b_addr_i[CrossW-1:0]] <= cross_data_i;
+      cross_b_i_q[cross_b_waddr] <= cross_data_i;
+      cross_b_o_q[cross_b_waddr] <= cross_data_i;
+      cross_b_s_q[cross_b_waddr] <= cross_data_i;
+      cross_b_g_q[cross_b_waddr] <= cross_data_i;
     end
     if (bm_we_i) bm_q[bm_addr_i] <= bm_data_i;
   end
@@ -131,33 +149,42 @@ module tvr_leap_traverser #(
       alpha_nz_q[lut_wr_i.idx[7:0]] <= lut_wr_i.data[31:24] != 8'd0;
   end
 
-  // Prefix count pc[t] = #{u < t : alpha[u] > 0}, one entry per cycle after prep_i.
-  logic       pc_busy_q;
-  logic [8:0] pc_t_q, pc_sum_q;
+  // nz[] from alpha_nz_q, one entry per cycle for v = 255 .. 0 after prep_i, then a cycle for
+  // the done pulse (257 cycles). A brick [min, max] holds no TF entry with alpha > 0 exactly when
+  // nz[min] > max: the spec's pc[max+1] == pc[min] (min <= max in every brick).
+  logic       prep_busy_q;
+  logic [8:0] prep_t_q, nz_run_q;   // nz_run_q: nz[v + 1]
+  logic [7:0] prep_v;
+  logic [8:0] prep_nz;
+  assign prep_v  = ~prep_t_q[7:0];
+  assign prep_nz = alpha_nz_q[prep_v] ? {1'b0, prep_v} : nz_run_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      pc_busy_q   <= 1'b0;
-      pc_t_q      <= '0;
-      pc_sum_q    <= '0;
+      prep_busy_q <= 1'b0;
+      prep_t_q    <= '0;
+      nz_run_q    <= 9'd256;
       prep_done_o <= 1'b0;
     end else begin
       prep_done_o <= 1'b0;
       if (prep_i) begin
-        pc_busy_q <= 1'b1;
-        pc_t_q    <= '0;
-        pc_sum_q  <= '0;
-      end else if (pc_busy_q) begin
-        pc_t_q   <= pc_t_q + 9'd1;
-        pc_sum_q <= pc_sum_q + {8'd0, !pc_t_q[8] && alpha_nz_q[pc_t_q[7:0]]};
-        if (pc_t_q == 9'd256) begin
-          pc_busy_q   <= 1'b0;
+        prep_busy_q <= 1'b1;
+        prep_t_q    <= '0;
+        nz_run_q    <= 9'd256;
+      end else if (prep_busy_q) begin
+        prep_t_q <= prep_t_q + 9'd1;
+        if (!prep_t_q[8]) nz_run_q <= prep_nz;
+        if (prep_t_q == 9'd256) begin
+          prep_busy_q <= 1'b0;
           prep_done_o <= 1'b1;
         end
       end
     end
   end
   always_ff @(posedge clk_i) begin
-    if (pc_busy_q) pc_q[pc_t_q] <= pc_sum_q;
+    if (prep_busy_q && !prep_t_q[8]) begin
+      nz_lo_q[prep_v] <= prep_nz;
+      nz_hi_q[prep_v] <= prep_nz;
+    end
   end
 
   // ---------------------------------------------------------------- frame constants
@@ -192,101 +219,220 @@ module tvr_leap_traverser #(
   localparam logic [1:0] SegRun  = 2'd1;   // every lane inside steps s .. s+n-1, same bricks
   localparam logic [1:0] SegEnd  = 2'd2;   // the bundle's END
 
-  // ---------------------------------------------------------------- set-up (next bundle)
-  logic               nb_valid_q, nb_take, nb_load;
-  logic signed [11:0] nb_i_lo_q, nb_j_q;
-  logic [Lanes-1:0]   nb_alive_q;
-  logic               nb_last_q;
-  logic [8:0]         nb_s_q, nb_s_end_q;
+  // Brick boundaries (section 5) are tracked per axis as the value t the leading lane reaches
+  // next: a and b rise (neg = 0) to t = min((c >> LB) + 1) << LB, N) or fall (neg = 1) to
+  // t = ((c >> LB) << LB) - 1. The offset moves by at most 1 per step, so after t is crossed
+  // the next one is bnd_step(t): t + B (clamped to N) or t - B.
+  function automatic logic signed [13:0] bnd_first(input logic neg, input logic signed [13:0] c_lo,
+      input logic signed [13:0] c_hi, input logic signed [13:0] n);
+    logic signed [13:0] t;
+    if (!neg) begin
+      t = ((c_hi >>> LB) + 14'sd1) <<< LB;
+      if (t > n) t = n;
+    end else begin
+      t = ((c_lo >>> LB) <<< LB) - 14'sd1;
+    end
+    bnd_first = t;
+  endfunction
+  function automatic logic signed [13:0] bnd_step(input logic neg, input logic signed [13:0] t,
+      input logic signed [13:0] n);
+    logic signed [13:0] u;
+    if (!neg) begin
+      u = t + (14'sd1 <<< LB);
+      if (u > n) u = n;
+    end else begin
+      u = t - (14'sd1 <<< LB);
+    end
+    bnd_step = u;
+  endfunction
+  // The crossing-table address of boundary t: the |offset| at which the leading lane is on t.
+  function automatic logic [CrossW-1:0] bnd_addr(input logic neg, input logic signed [13:0] t,
+      input logic signed [13:0] c_lo, input logic signed [13:0] c_hi);
+    bnd_addr = neg ? clamp256(c_lo - t) : clamp256(t - c_hi);
+  endfunction
 
-  logic [8:0] su_in_a, su_in_b, su_out_a, su_out_b;
+  // ---------------------------------------------------------------- set-up (next bundle)
+  // Three stages, one bundle per cycle: A reads the four crossings of [s_start, s_end);
+  // B the offsets at s_start; C the crossing steps of the first a / b brick boundaries.
+  typedef struct packed {
+    logic signed [11:0] i_lo;
+    logic signed [11:0] j;
+    logic [Lanes-1:0]   alive;
+    logic               last;
+  } bundle_t;
+
+  logic    sa_valid_q, sb_valid_q, sc_valid_q;
+  logic    sa_load, sb_load, sc_load, sa_ready, sb_ready, sc_ready, nb_take;
+  bundle_t sa_q, sb_q, sc_q;
+
+  assign sc_ready   = !sc_valid_q || nb_take;
+  assign sb_ready   = !sb_valid_q || sc_ready;
+  assign sa_ready   = !sa_valid_q || sb_ready;
+  assign sc_load    = sb_valid_q && sc_ready;
+  assign sb_load    = sa_valid_q && sb_ready;
+  assign in_ready_o = sa_ready && !prep_busy_q;
+  assign sa_load    = in_valid_i && in_ready_o;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      sa_valid_q <= 1'b0;
+      sb_valid_q <= 1'b0;
+      sc_valid_q <= 1'b0;
+    end else if (prep_i) begin
+      sa_valid_q <= 1'b0;
+      sb_valid_q <= 1'b0;
+      sc_valid_q <= 1'b0;
+    end else begin
+      if (sa_ready) sa_valid_q <= sa_load;
+      if (sb_ready) sb_valid_q <= sb_load;
+      if (sc_ready) sc_valid_q <= sc_load;
+    end
+  end
+
+  // Stage A: crossing reads at the input bundle's addresses.
+  logic [CrossW-1:0] sa_in_a_addr, sa_out_a_addr, sa_in_b_addr, sa_out_b_addr;
   always_comb begin
     logic signed [13:0] lo, hi, j;
     lo = 14'(in_i_lo_i);
     hi = 14'(in_i_lo_i) + 14'(Lanes - 1);
     j  = 14'(in_j_i);
-    su_in_a  = cross_a_i_q[cfg_i.a_neg ? clamp256(lo - (na_s - 14'sd1)) : clamp256(-hi)];
-    su_out_a = cross_a_o_q[cfg_i.a_neg ? clamp256(hi + 14'sd1) : clamp256(na_s - lo)];
-    su_in_b  = cross_b_i_q[cfg_i.b_neg ? clamp256(j - (nb_s - 14'sd1)) : clamp256(-j)];
-    su_out_b = cross_b_o_q[cfg_i.b_neg ? clamp256(j + 14'sd1) : clamp256(nb_s - j)];
+    sa_in_a_addr  = cfg_i.a_neg ? clamp256(lo - (na_s - 14'sd1)) : clamp256(-hi);
+    sa_out_a_addr = cfg_i.a_neg ? clamp256(hi + 14'sd1) : clamp256(na_s - lo);
+    sa_in_b_addr  = cfg_i.b_neg ? clamp256(j - (nb_s - 14'sd1)) : clamp256(-j);
+    sa_out_b_addr = cfg_i.b_neg ? clamp256(j + 14'sd1) : clamp256(nb_s - j);
   end
-
-  assign in_ready_o = (!nb_valid_q || nb_take) && !pc_busy_q;
-  assign nb_load    = in_valid_i && in_ready_o;
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) nb_valid_q <= 1'b0;
-    else if (prep_i) nb_valid_q <= 1'b0;
-    else if (nb_load) nb_valid_q <= 1'b1;
-    else if (nb_take) nb_valid_q <= 1'b0;
-  end
+  logic [8:0] sa_in_a_q, sa_out_a_q, sa_in_b_q, sa_out_b_q;   // RAM outputs
+  logic       sa_in_a_top_q, sa_out_a_top_q, sa_in_b_top_q, sa_out_b_top_q;
   always_ff @(posedge clk_i) begin
-    if (nb_load) begin
-      nb_i_lo_q  <= in_i_lo_i;
-      nb_j_q     <= in_j_i;
-      nb_alive_q <= in_alive_i;
-      nb_last_q  <= in_last_i;
-      nb_s_q     <= (su_in_a > su_in_b) ? su_in_a : su_in_b;
-      nb_s_end_q <= min9(su_out_a, su_out_b);
+    if (sa_load) begin
+      sa_q           <= {in_i_lo_i, in_j_i, in_alive_i, in_last_i};
+      sa_in_a_q      <= cross_a_i_q[sa_in_a_addr[StepW-1:0]];
+      sa_out_a_q     <= cross_a_o_q[sa_out_a_addr[StepW-1:0]];
+      sa_in_b_q      <= cross_b_i_q[sa_in_b_addr[StepW-1:0]];
+      sa_out_b_q     <= cross_b_o_q[sa_out_b_addr[StepW-1:0]];
+      sa_in_a_top_q  <= sa_in_a_addr[StepW];
+      sa_out_a_top_q <= sa_out_a_addr[StepW];
+      sa_in_b_top_q  <= sa_in_b_addr[StepW];
+      sa_out_b_top_q <= sa_out_b_addr[StepW];
+    end
+  end
+
+  // Stage B: the interval, and the offsets at s_start.
+  logic [8:0] sa_in_a, sa_out_a, sa_in_b, sa_out_b, sa_s, sa_s_end;
+  assign sa_in_a  = sa_in_a_top_q  ? nk : sa_in_a_q;
+  assign sa_out_a = sa_out_a_top_q ? nk : sa_out_a_q;
+  assign sa_in_b  = sa_in_b_top_q  ? nk : sa_in_b_q;
+  assign sa_out_b = sa_out_b_top_q ? nk : sa_out_b_q;
+  assign sa_s     = (sa_in_a > sa_in_b) ? sa_in_a : sa_in_b;
+  assign sa_s_end = min9(sa_out_a, sa_out_b);
+
+  logic [8:0] sb_s_q, sb_s_end_q;
+  logic [9:0] sb_ta_q, sb_tb_q;   // RAM outputs
+  always_ff @(posedge clk_i) begin
+    if (sb_load) begin
+      sb_q       <= sa_q;
+      sb_s_q     <= sa_s;
+      sb_s_end_q <= sa_s_end;
+      sb_ta_q    <= tpl_a_s_q[sa_s[StepW-1:0]];
+      sb_tb_q    <= tpl_b_s_q[sa_s[StepW-1:0]];
+    end
+  end
+
+  // Stage C: the boundaries at s_start and their crossing steps; the k boundary.
+  logic signed [13:0] sb_i_lo, sb_i_hi, sb_j, sb_bnd_a, sb_bnd_b, sb_bnd2_a, sb_bnd2_b;
+  logic [CrossW-1:0]  sb_xa_addr, sb_xb_addr, sb_xa2_addr, sb_xb2_addr;
+  logic [8:0]         sb_k, sb_sk;
+  always_comb begin
+    logic signed [13:0] a_lo, b;
+    sb_i_lo     = 14'(sb_q.i_lo);
+    sb_i_hi     = 14'(sb_q.i_lo) + 14'(Lanes - 1);
+    sb_j        = 14'(sb_q.j);
+    a_lo        = sb_i_lo + 14'($signed(sb_ta_q));
+    b           = sb_j + 14'($signed(sb_tb_q));
+    sb_bnd_a    = bnd_first(cfg_i.a_neg, a_lo, a_lo + 14'(Lanes - 1), na_s);
+    sb_bnd_b    = bnd_first(cfg_i.b_neg, b, b, nb_s);
+    sb_xa_addr  = bnd_addr(cfg_i.a_neg, sb_bnd_a, sb_i_lo, sb_i_hi);
+    sb_xb_addr  = bnd_addr(cfg_i.b_neg, sb_bnd_b, sb_j, sb_j);
+    sb_bnd2_a   = bnd_step(cfg_i.a_neg, sb_bnd_a, na_s);
+    sb_bnd2_b   = bnd_step(cfg_i.b_neg, sb_bnd_b, nb_s);
+    sb_xa2_addr = bnd_addr(cfg_i.a_neg, sb_bnd2_a, sb_i_lo, sb_i_hi);
+    sb_xb2_addr = bnd_addr(cfg_i.b_neg, sb_bnd2_b, sb_j, sb_j);
+    sb_k        = cfg_i.k_dir ? nk - 9'd1 - sb_s_q : sb_s_q;
+    if (!cfg_i.k_dir) sb_sk = 9'(((sb_k >> LB) + 9'd1) << LB);
+    else              sb_sk = nk - 9'((sb_k >> LB) << LB);
+  end
+
+  logic [8:0]         sc_s_q, sc_s_end_q, sc_sk_q;
+  logic signed [13:0] sc_bnd2_a_q, sc_bnd2_b_q;   // the boundaries after the first
+  logic [CrossW-1:0]  sc_xa2_addr_q, sc_xb2_addr_q;
+  logic [8:0]         sc_xa_q, sc_xb_q;   // RAM outputs
+  logic               sc_xa_top_q, sc_xb_top_q;
+  always_ff @(posedge clk_i) begin
+    if (sc_load) begin
+      sc_q          <= sb_q;
+      sc_s_q        <= sb_s_q;
+      sc_s_end_q    <= sb_s_end_q;
+      sc_sk_q       <= sb_sk;
+      sc_bnd2_a_q   <= sb_bnd2_a;
+      sc_bnd2_b_q   <= sb_bnd2_b;
+      sc_xa2_addr_q <= sb_xa2_addr;
+      sc_xb2_addr_q <= sb_xb2_addr;
+      sc_xa_q       <= cross_a_s_q[sb_xa_addr[StepW-1:0]];
+      sc_xb_q       <= cross_b_s_q[sb_xb_addr[StepW-1:0]];
+      sc_xa_top_q   <= sb_xa_addr[StepW];
+      sc_xb_top_q   <= sb_xb_addr[StepW];
     end
   end
 
   // ---------------------------------------------------------------- generator
+  // Per bundle: s, s_end; the offsets at s (g_ta_q, g_tb_q: the generator's template read);
+  // per axis the crossing step of the current boundary (g_xa_q, g_xb_q, g_sk_q) and the boundary
+  // after it (g_bnd_*_q) with its crossing step being read (g_xa_nx_q, g_xb_nx_q). A segment's
+  // end is then a minimum of registers, and every table read has its address a cycle early.
   logic               g_active_q;
   logic signed [11:0] g_i_lo_q, g_j_q;
   logic [Lanes-1:0]   g_alive_q;
   logic               g_last_q;
   logic [8:0]         g_s_q, g_s_end_q;
   logic [BundleW-1:0] g_bundle_q;
+  logic signed [13:0] g_in_lo_q, g_in_hi_q;   // every lane inside: g_in_lo_q <= tpl_a < g_in_hi_q
+  logic [8:0]         g_xa_q, g_xb_q, g_sk_q;
+  logic signed [13:0] g_bnd_a_q, g_bnd_b_q;
+  logic [CrossW-1:0]  g_xa_addr_q, g_xb_addr_q;   // crossing address of the boundary after g_bnd
+  logic [9:0]         g_ta_q, g_tb_q;             // RAM outputs: tpl_a/b[g_s_q]
+  logic [8:0]         g_xa_nx_q, g_xb_nx_q;       // RAM outputs: crossings of g_bnd_a/b_q
+  logic               g_xa_nx_top_q, g_xb_nx_top_q;
 
   logic               abort;           // walker ends bundle w_bundle_q early (this cycle)
   logic [BundleW-1:0] w_bundle_q;
 
-  logic signed [13:0] g_i_lo, g_i_hi, g_jj, g_a_lo, g_a_hi, g_b;
+  logic signed [13:0] g_i_lo, g_jj, g_a_lo, g_a_hi, g_b;
   logic [8:0]         g_k;
   assign g_i_lo = 14'(g_i_lo_q);
-  assign g_i_hi = 14'(g_i_lo_q) + 14'(Lanes - 1);
   assign g_jj   = 14'(g_j_q);
-  assign g_a_lo = g_i_lo + 14'($signed(tpl_a_g_q[g_s_q[StepW-1:0]]));
+  assign g_a_lo = g_i_lo + 14'($signed(g_ta_q));
   assign g_a_hi = g_a_lo + 14'(Lanes - 1);
-  assign g_b    = g_jj + 14'($signed(tpl_b_g_q[g_s_q[StepW-1:0]]));
+  assign g_b    = g_jj + 14'($signed(g_tb_q));
   assign g_k    = cfg_i.k_dir ? nk - 9'd1 - g_s_q : g_s_q;
 
-  logic g_all_in, g_at_end;
-  assign g_all_in = (g_a_lo >= 0) && (g_a_hi < na_s);
+  logic g_all_in, g_at_end, g_run;
+  assign g_all_in = ($signed(14'($signed(g_ta_q))) >= g_in_lo_q) && ($signed(14'($signed(g_ta_q))) < g_in_hi_q);
   assign g_at_end = g_s_q >= g_s_end_q;
+  assign g_run    = cfg_i.leap && g_all_in;
 
-  // Steps to the next brick boundary of the leading lane (section 5).
-  logic [8:0] g_s_next;
-  always_comb begin
-    logic signed [13:0] t_a, t_b;
-    logic [8:0] x_a, x_b, s_k;
-    if (!cfg_i.a_neg) begin
-      t_a = ((g_a_hi >>> LB) + 14'sd1) <<< LB;
-      if (t_a > na_s) t_a = na_s;
-      x_a = cross_a_g_q[clamp256(t_a - g_i_hi)];
-    end else begin
-      t_a = ((g_a_lo >>> LB) <<< LB) - 14'sd1;
-      x_a = cross_a_g_q[clamp256(g_i_lo - t_a)];
-    end
-    if (!cfg_i.b_neg) begin
-      t_b = ((g_b >>> LB) + 14'sd1) <<< LB;
-      if (t_b > nb_s) t_b = nb_s;
-      x_b = cross_b_g_q[clamp256(t_b - g_jj)];
-    end else begin
-      t_b = ((g_b >>> LB) <<< LB) - 14'sd1;
-      x_b = cross_b_g_q[clamp256(g_jj - t_b)];
-    end
-    if (!cfg_i.k_dir) s_k = 9'(((g_k >> LB) + 9'd1) << LB);
-    else              s_k = nk - 9'((g_k >> LB) << LB);
-    g_s_next = min9(min9(s_k, g_s_end_q), min9(x_a, x_b));
-    if (g_s_next <= g_s_q) g_s_next = g_s_q + 9'd1;   // never stall (cannot happen on valid tables)
-  end
+  // The next segment's s: a run ends at the nearest boundary (or s_end), a step after 1.
+  logic [8:0] g_s_run, g_s_new;
+  assign g_s_run = min9(min9(g_sk_q, g_s_end_q), min9(g_xa_q, g_xb_q));
+  assign g_s_new = g_run ? g_s_run : g_s_q + 9'd1;
 
   logic [1:0] g_kind;
   logic [8:0] g_n;
-  assign g_kind = g_at_end ? SegEnd : (cfg_i.leap && g_all_in) ? SegRun : SegStep;
-  assign g_n    = (g_kind == SegRun) ? g_s_next - g_s_q : 9'd1;
+  assign g_kind = g_at_end ? SegEnd : g_run ? SegRun : SegStep;
+  assign g_n    = g_s_new - g_s_q;
+
+  logic [8:0] g_xa_nx, g_xb_nx;
+  assign g_xa_nx = g_xa_nx_top_q ? nk : g_xa_nx_q;
+  assign g_xb_nx = g_xb_nx_top_q ? nk : g_xb_nx_q;
 
   // Brick map addresses {bz, by, bx} of the (at most two) bricks of the run.
   function automatic logic [BmAddrW-1:0] brick_addr(input logic [BrickW-1:0] ba,
@@ -301,12 +447,41 @@ module tvr_leap_traverser #(
   assign g_bm_lo = brick_addr(BrickW'(g_a_lo >>> LB), BrickW'(g_b >>> LB), BrickW'(g_k >> LB), cfg_i.k_axis);
   assign g_bm_hi = brick_addr(BrickW'(g_a_hi >>> LB), BrickW'(g_b >>> LB), BrickW'(g_k >> LB), cfg_i.k_axis);
 
+`ifndef SYNTHESIS
+  // Simulation check: the tracked offsets and run ends are those of the direct formulas of
+  // section 5 (template and crossing tables read at s).
+  logic [8:0] chk_s_next;
+  always_comb begin
+    logic signed [13:0] t_a, t_b;
+    logic [CrossW-1:0]  ad_a, ad_b;
+    logic [8:0]         x_a, x_b, s_k;
+    t_a  = bnd_first(cfg_i.a_neg, g_a_lo, g_a_hi, na_s);
+    t_b  = bnd_first(cfg_i.b_neg, g_b, g_b, nb_s);
+    ad_a = bnd_addr(cfg_i.a_neg, t_a, g_i_lo, g_i_lo + 14'(Lanes - 1));
+    ad_b = bnd_addr(cfg_i.b_neg, t_b, g_jj, g_jj);
+    x_a  = ad_a[StepW] ? nk : cross_a_g_q[ad_a[StepW-1:0]];
+    x_b  = ad_b[StepW] ? nk : cross_b_g_q[ad_b[StepW-1:0]];
+    if (!cfg_i.k_dir) s_k = 9'(((g_k >> LB) + 9'd1) << LB);
+    else              s_k = nk - 9'((g_k >> LB) << LB);
+    chk_s_next = min9(min9(s_k, g_s_end_q), min9(x_a, x_b));
+  end
+  always_ff @(posedge clk_i) begin
+    if (g_active_q && !g_at_end) begin
+      if (g_ta_q != tpl_a_g_q[g_s_q[StepW-1:0]] || g_tb_q != tpl_b_g_q[g_s_q[StepW-1:0]])
+        $fatal(1, "tvr_leap_traverser: offsets at s = %0d are not the template's", g_s_q);
+      if (g_run && (g_s_run != chk_s_next || g_s_run <= g_s_q))
+        $fatal(1, "tvr_leap_traverser: run at s = %0d ends at %0d, not %0d", g_s_q, g_s_run, chk_s_next);
+    end
+  end
+`endif
+
   // ---------------------------------------------------------------- segment pipeline
   // Stage 1: segment + both bricks' {max, min}. Stage 2: + the data-only emptiness.
   typedef struct packed {
     logic [1:0]         kind;
     logic [8:0]         s;
     logic [8:0]         n;
+    logic [9:0]         ta, tb;   // tpl_a/b[s]
     logic [BundleW-1:0] bundle;
     logic signed [11:0] i_lo;
     logic signed [11:0] j;
@@ -320,7 +495,7 @@ module tvr_leap_traverser #(
   logic        s2_static_empty_q;   // firsthit / average / composite: both bricks empty
   logic [7:0]  s2_mm_q;             // MIP: the larger max; MinIP: the smaller min
 
-  assign g_seg = {g_kind, g_s_q, g_n, g_bundle_q, g_i_lo_q, g_j_q, g_alive_q, g_last_q};
+  assign g_seg = {g_kind, g_s_q, g_n, g_ta_q, g_tb_q, g_bundle_q, g_i_lo_q, g_j_q, g_alive_q, g_last_q};
 
   logic g_dead;   // the generator's bundle is being aborted: emit nothing more for it
   assign g_dead   = abort && (g_bundle_q == w_bundle_q);
@@ -330,7 +505,12 @@ module tvr_leap_traverser #(
   assign s1_fire  = s1_valid_q && s2_ready;
 
   // The generator takes the next bundle when it has none, after its END segment, or on abort.
-  assign nb_take = nb_valid_q && (!g_active_q || g_dead || (g_fire && g_kind == SegEnd));
+  logic g_stop, g_adv, g_adv_a, g_adv_b;
+  assign g_stop  = g_dead || (g_fire && g_kind == SegEnd);
+  assign nb_take = sc_valid_q && (!g_active_q || g_stop);
+  assign g_adv   = !nb_take && g_fire && g_kind != SegEnd;   // on to s = g_s_new
+  assign g_adv_a = g_adv && g_s_new >= g_xa_q;                // boundary crossed at g_s_new
+  assign g_adv_b = g_adv && g_s_new >= g_xb_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -342,24 +522,89 @@ module tvr_leap_traverser #(
       g_last_q   <= 1'b0;
       g_s_q      <= '0;
       g_s_end_q  <= '0;
+      g_in_lo_q  <= '0;
+      g_in_hi_q  <= '0;
+      g_sk_q     <= '0;
+      g_xa_q     <= '0;
+      g_xb_q     <= '0;
+      g_bnd_a_q  <= '0;
+      g_bnd_b_q  <= '0;
+      g_xa_addr_q <= '0;
+      g_xb_addr_q <= '0;
     end else if (prep_i) begin
       g_active_q <= 1'b0;
       g_bundle_q <= '0;
     end else begin
       if (nb_take) begin
         g_active_q <= 1'b1;
-        g_i_lo_q   <= nb_i_lo_q;
-        g_j_q      <= nb_j_q;
-        g_alive_q  <= nb_alive_q;
-        g_last_q   <= nb_last_q;
-        g_s_q      <= nb_s_q;
-        g_s_end_q  <= nb_s_end_q;
-      end else if (g_dead || (g_fire && g_kind == SegEnd)) begin
+        g_i_lo_q   <= sc_q.i_lo;
+        g_j_q      <= sc_q.j;
+        g_alive_q  <= sc_q.alive;
+        g_last_q   <= sc_q.last;
+        g_s_q      <= sc_s_q;
+        g_s_end_q  <= sc_s_end_q;
+        g_in_lo_q  <= 14'sd0 - 14'(sc_q.i_lo);
+        g_in_hi_q  <= na_s - (14'(sc_q.i_lo) + 14'(Lanes - 1));
+        g_sk_q     <= sc_sk_q;
+        g_xa_q     <= sc_xa_top_q ? nk : sc_xa_q;
+        g_xb_q     <= sc_xb_top_q ? nk : sc_xb_q;
+        g_bnd_a_q  <= sc_bnd2_a_q;
+        g_bnd_b_q  <= sc_bnd2_b_q;
+        g_xa_addr_q <= g_xa_addr_take;
+        g_xb_addr_q <= g_xb_addr_take;
+      end else if (g_stop) begin
         g_active_q <= 1'b0;
-      end else if (g_fire) begin
-        g_s_q <= g_s_q + g_n;
+      end else if (g_adv) begin
+        g_s_q <= g_s_new;
+        if (g_s_new >= g_sk_q) g_sk_q <= g_sk_q + 9'(1 << LB);
+        if (g_adv_a) begin
+          g_xa_q      <= g_xa_nx;
+          g_bnd_a_q   <= bnd_step(cfg_i.a_neg, g_bnd_a_q, na_s);
+          g_xa_addr_q <= g_xa_addr_adv;
+        end
+        if (g_adv_b) begin
+          g_xb_q      <= g_xb_nx;
+          g_bnd_b_q   <= bnd_step(cfg_i.b_neg, g_bnd_b_q, nb_s);
+          g_xb_addr_q <= g_xb_addr_adv;
+        end
       end
-      if (g_active_q && (g_dead || (g_fire && g_kind == SegEnd))) g_bundle_q <= g_bundle_q + 1'b1;
+      if (g_active_q && g_stop) g_bundle_q <= g_bundle_q + 1'b1;
+    end
+  end
+
+  // The generator's reads: the template at the new s, each crossing table at the boundary
+  // after the one now current (on a new bundle: after the first). The crossing addresses are
+  // registers, made a boundary ahead: g_x*_addr_take / _adv, the address after the next
+  // g_bnd on a new bundle / on a crossing, each from registers only.
+  logic [StepW-1:0]  g_tpl_addr;
+  logic [CrossW-1:0] g_xa_addr, g_xb_addr, g_xa_addr_take, g_xb_addr_take, g_xa_addr_adv, g_xb_addr_adv;
+  always_comb begin
+    logic signed [13:0] sc_i_lo, sc_j;
+    sc_i_lo        = 14'(sc_q.i_lo);
+    sc_j           = 14'(sc_q.j);
+    g_tpl_addr     = nb_take ? sc_s_q[StepW-1:0] : g_s_new[StepW-1:0];
+    g_xa_addr      = nb_take ? sc_xa2_addr_q : g_xa_addr_q;
+    g_xb_addr      = nb_take ? sc_xb2_addr_q : g_xb_addr_q;
+    g_xa_addr_take = bnd_addr(cfg_i.a_neg, bnd_step(cfg_i.a_neg, sc_bnd2_a_q, na_s),
+                              sc_i_lo, sc_i_lo + 14'(Lanes - 1));
+    g_xb_addr_take = bnd_addr(cfg_i.b_neg, bnd_step(cfg_i.b_neg, sc_bnd2_b_q, nb_s), sc_j, sc_j);
+    g_xa_addr_adv  = bnd_addr(cfg_i.a_neg, bnd_step(cfg_i.a_neg, bnd_step(cfg_i.a_neg, g_bnd_a_q, na_s), na_s),
+                              g_i_lo, g_i_lo + 14'(Lanes - 1));
+    g_xb_addr_adv  = bnd_addr(cfg_i.b_neg, bnd_step(cfg_i.b_neg, bnd_step(cfg_i.b_neg, g_bnd_b_q, nb_s), nb_s),
+                              g_jj, g_jj);
+  end
+  always_ff @(posedge clk_i) begin
+    if (nb_take || g_adv) begin
+      g_ta_q <= tpl_a_g_q[g_tpl_addr];
+      g_tb_q <= tpl_b_g_q[g_tpl_addr];
+    end
+    if (nb_take || g_adv_a) begin
+      g_xa_nx_q     <= cross_a_g_q[g_xa_addr[StepW-1:0]];
+      g_xa_nx_top_q <= g_xa_addr[StepW];
+    end
+    if (nb_take || g_adv_b) begin
+      g_xb_nx_q     <= cross_b_g_q[g_xb_addr[StepW-1:0]];
+      g_xb_nx_top_q <= g_xb_addr[StepW];
     end
   end
 
@@ -391,7 +636,8 @@ module tvr_leap_traverser #(
     end
   end
 
-  // Stage 1 -> 2: data-only emptiness of both bricks.
+  // Stage 1 -> 2: data-only emptiness of both bricks (composite: nz[min] read here, compared
+  // with max in the walker).
   logic       s1_static_empty;
   logic [7:0] s1_mm;
   always_comb begin
@@ -408,10 +654,6 @@ module tvr_leap_traverser #(
         e_lo = mx_lo == 8'd0;
         e_hi = mx_hi == 8'd0;
       end
-      tvr_pkg::ModeComposite: begin
-        e_lo = pc_q[{1'b0, mx_lo} + 9'd1] == pc_q[{1'b0, mn_lo}];
-        e_hi = pc_q[{1'b0, mx_hi} + 9'd1] == pc_q[{1'b0, mn_hi}];
-      end
       default: begin
         e_lo = 1'b0;
         e_hi = 1'b0;
@@ -422,13 +664,22 @@ module tvr_leap_traverser #(
     else                                s1_mm = (mn_lo < mn_hi) ? mn_lo : mn_hi;
   end
 
+  logic [7:0] s2_mx_lo_q, s2_mx_hi_q;
+  logic [8:0] s2_nz_lo_q, s2_nz_hi_q;   // RAM outputs: nz[min] of both bricks
   always_ff @(posedge clk_i) begin
     if (s1_fire) begin
       s2_q              <= s1_q;
       s2_static_empty_q <= s1_static_empty;
       s2_mm_q           <= s1_mm;
+      s2_mx_lo_q        <= s1_bm_lo_q[15:8];
+      s2_mx_hi_q        <= s1_bm_hi_q[15:8];
+      s2_nz_lo_q        <= nz_lo_q[s1_bm_lo_q[7:0]];
+      s2_nz_hi_q        <= nz_hi_q[s1_bm_hi_q[7:0]];
     end
   end
+  logic s2_static_empty;
+  assign s2_static_empty = (cfg_i.mode == tvr_pkg::ModeComposite)
+      ? (s2_nz_lo_q > {1'b0, s2_mx_lo_q}) && (s2_nz_hi_q > {1'b0, s2_mx_hi_q}) : s2_static_empty_q;
 
   // ---------------------------------------------------------------- walker
   logic       in_run_q;   // sampling a run: at step w_s_q of segment s2_q
@@ -441,10 +692,16 @@ module tvr_leap_traverser #(
   logic [8:0] w_s;
   assign w_s = in_run_q ? w_s_q : s2_q.s;
 
+  // Offsets at w_s: the segment's own at its first step, then the walker's template read
+  // (made as the run moves on to w_s + 1).
+  logic [9:0]         w_ta_q, w_tb_q;   // RAM outputs: tpl_a/b[w_s_q]
+  logic [9:0]         w_ta, w_tb;
   logic signed [13:0] w_a_lo;
   logic [8:0]         w_b, w_k;
-  assign w_a_lo = 14'(s2_q.i_lo) + 14'($signed(tpl_a_w_q[w_s[StepW-1:0]]));
-  assign w_b    = 9'(14'(s2_q.j) + 14'($signed(tpl_b_w_q[w_s[StepW-1:0]])));
+  assign w_ta   = in_run_q ? w_ta_q : s2_q.ta;
+  assign w_tb   = in_run_q ? w_tb_q : s2_q.tb;
+  assign w_a_lo = 14'(s2_q.i_lo) + 14'($signed(w_ta));
+  assign w_b    = 9'(14'(s2_q.j) + 14'($signed(w_tb)));
   assign w_k    = cfg_i.k_dir ? nk - 9'd1 - w_s : w_s;
 
   logic fb_match;
@@ -469,7 +726,7 @@ module tvr_leap_traverser #(
   end
   logic run_empty;
   assign run_empty = (cfg_i.mode == tvr_pkg::ModeMip || cfg_i.mode == tvr_pkg::ModeMinIp)
-                   ? !(|lane_blocks) : s2_static_empty_q;
+                   ? !(|lane_blocks) : s2_static_empty;
 
   logic all_done, is_end_seg, do_leap, run_last;
   assign all_done   = &lane_done;
@@ -524,6 +781,13 @@ module tvr_leap_traverser #(
     end
   end
 
+  // A run moves on to its next step.
+  logic       w_adv;
+  logic [8:0] w_s_next;
+  assign w_adv    = !s2_pop && head && !is_end_seg && !all_done && !do_leap && s2_q.kind == SegRun &&
+                    (dec_fire || !dec_valid);
+  assign w_s_next = w_s + 9'd1;
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       w_bundle_q <= '0;
@@ -535,13 +799,25 @@ module tvr_leap_traverser #(
     end else begin
       if (dec_fire && dec_beat.kind == tvr_pkg::BeatEnd) w_bundle_q <= w_bundle_q + 1'b1;
       if (s2_pop) in_run_q <= 1'b0;
-      else if (head && !is_end_seg && !all_done && !do_leap && s2_q.kind == SegRun &&
-               (dec_fire || !dec_valid)) begin
+      else if (w_adv) begin
         in_run_q <= 1'b1;
-        w_s_q    <= w_s + 9'd1;
+        w_s_q    <= w_s_next;
       end
     end
   end
+  always_ff @(posedge clk_i) begin
+    if (w_adv) begin
+      w_ta_q <= tpl_a_w_q[w_s_next[StepW-1:0]];
+      w_tb_q <= tpl_b_w_q[w_s_next[StepW-1:0]];
+    end
+  end
+`ifndef SYNTHESIS
+  // Simulation check: the walker's offsets are the template's at w_s.
+  always_ff @(posedge clk_i) begin
+    if (head && !is_end_seg && (w_ta != tpl_a_w_q[w_s[StepW-1:0]] || w_tb != tpl_b_w_q[w_s[StepW-1:0]]))
+      $fatal(1, "tvr_leap_traverser: walker offsets at s = %0d are not the template's", w_s);
+  end
+`endif
 
   tvr_skid #(.Width(OutW)) u_out (
     .clk_i, .rst_ni,
@@ -559,5 +835,5 @@ module tvr_leap_traverser #(
   assign evt_early_term_o = abort;
 
   logic unused;
-  assign unused = ^{cfg_i, lut_wr_i, g_a_hi[13:12], g_b[13:9], w_a_lo[13:11], nb_s_end_q, tpl_addr_i, cross_a_addr_i, cross_b_addr_i};
+  assign unused = ^{cfg_i, lut_wr_i, g_a_hi[13:12], g_b[13:9], w_a_lo[13:11], tpl_addr_i, cross_a_addr_i, cross_b_addr_i};
 endmodule
