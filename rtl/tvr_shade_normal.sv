@@ -5,10 +5,10 @@
 //   out: {pixel, n_k, n_b, n_a} (75 + 3*16 bits), raster order; n = 0 for a pixel without a hit
 //   Line buffer: a ring of 4 rows x 2^clog2(MaxBpW) pixels (one RAM, 1 write + 1 read port).
 //   Pixel (c, r) starts once pixel (c+1, r+1) (clamped to the image) has arrived. Polygon:
-//   5 reads, 4 cross products (one per cycle); the quad term equals the sum of the four
+//   5 reads, 4 cross products (one per cycle, products registered, then summed); the quad term equals the sum of the four
 //   triangles, so with all four neighbours valid the sum is doubled. Gradient: 6 voxel reads
 //   (all issued, then collected; per-bank in-order FIFOs, at most MaxOutstanding per bank).
-//   Then the shared normaliser. About 14 cycles per hit pixel (polygon), 2 per empty pixel.
+//   Then the shared normaliser. About 15 cycles per hit pixel (polygon), 2 per empty pixel.
 module tvr_shade_normal #(
   parameter int unsigned Lanes = 4,
   parameter int unsigned MemAddrW = 24,
@@ -38,7 +38,7 @@ module tvr_shade_normal #(
   localparam int unsigned OutW  = $clog2(MaxOutstanding + 1);
 
   typedef enum logic [3:0] {
-    StIdle, StWait, StP, StNb, StCross, StSum, StNorm, StNormWait, StGIssue, StGCollect, StGrad, StOut
+    StIdle, StWait, StP, StNb, StCross, StAcc, StSum, StNorm, StNormWait, StGIssue, StGCollect, StGrad, StOut
   } state_e;
   state_e state_q;
 
@@ -107,10 +107,14 @@ module tvr_shade_normal #(
   logic signed [19:0] d_q [12];   // neighbour q, component i at 3*q + i
   logic [3:0]         ok_q;
 
-  // One cross product per cycle: D[q] x D[q+1].
+  // One cross product per cycle: D[q] x D[q+1], in two stages for fmax: StCross registers
+  // the six products of pair cq (prod_q, pv_q: both neighbours valid), the next cycle adds
+  // their differences to sum_q (the last pair's in StAcc).
   logic [1:0]         cq_q, cq_n;
   assign cq_n = cq_q + 2'd1;
   logic signed [19:0] ca [3], cb [3];
+  logic signed [39:0] prod_q [6];     // a1*b2, a2*b1, a2*b0, a0*b2, a0*b1, a1*b0
+  logic               pv_q;
   logic signed [41:0] cr [3];
   logic signed [41:0] sum_q [3];
   always_comb begin
@@ -118,9 +122,9 @@ module tvr_shade_normal #(
       ca[i] = d_q[3*32'(cq_q) + i];
       cb[i] = d_q[3*32'(cq_n) + i];
     end
-    cr[0] = 42'(ca[1] * cb[2]) - 42'(ca[2] * cb[1]);
-    cr[1] = 42'(ca[2] * cb[0]) - 42'(ca[0] * cb[2]);
-    cr[2] = 42'(ca[0] * cb[1]) - 42'(ca[1] * cb[0]);
+    cr[0] = 42'(prod_q[0]) - 42'(prod_q[1]);
+    cr[1] = 42'(prod_q[2]) - 42'(prod_q[3]);
+    cr[2] = 42'(prod_q[4]) - 42'(prod_q[5]);
   end
 
   // ---------------------------------------------------------------- gradient taps
@@ -280,7 +284,8 @@ module tvr_shade_normal #(
           StWait:  if (avail) state_q <= StP;
           StP:     state_q <= (q_px.depth == 16'hFFFF) ? StOut : (cfg_i.gradient ? StGIssue : StNb);
           StNb:    if (nb_q == 2'd3) state_q <= StCross;
-          StCross: if (cq_q == 2'd3) state_q <= StSum;
+          StCross: if (cq_q == 2'd3) state_q <= StAcc;
+          StAcc:   state_q <= StSum;
           StSum:   state_q <= StNorm;
           StNorm:  if (nz) state_q <= StOut; else if (norm_in_ready) state_q <= StNormWait;
           StNormWait: if (norm_out_valid) state_q <= StOut;
@@ -311,6 +316,7 @@ module tvr_shade_normal #(
         nb_q    <= 2'd3;   // the read issued in StP is neighbour 0 (E)
         nb_in_q <= nb_in;
         cq_q    <= 2'd0;
+        pv_q    <= 1'b0;
         gt_q    <= 3'd0;
         ok_q    <= '0;
         for (int i = 0; i < 3; i++) sum_q[i] <= '0;
@@ -329,10 +335,17 @@ module tvr_shade_normal #(
         nb_in_q <= nb_in;
       end
       StCross: begin
-        if (ok_q[cq_q] && ok_q[cq_n])
-          for (int i = 0; i < 3; i++) sum_q[i] <= sum_q[i] + cr[i];
+        prod_q[0] <= ca[1] * cb[2];
+        prod_q[1] <= ca[2] * cb[1];
+        prod_q[2] <= ca[2] * cb[0];
+        prod_q[3] <= ca[0] * cb[2];
+        prod_q[4] <= ca[0] * cb[1];
+        prod_q[5] <= ca[1] * cb[0];
+        pv_q <= ok_q[cq_q] && ok_q[cq_n];
+        if (pv_q) for (int i = 0; i < 3; i++) sum_q[i] <= sum_q[i] + cr[i];
         cq_q <= cq_q + 2'd1;
       end
+      StAcc: if (pv_q) for (int i = 0; i < 3; i++) sum_q[i] <= sum_q[i] + cr[i];
       StSum: for (int i = 0; i < 3; i++) nv_q[i] <= psum[i][31:0];
       StGIssue: begin
         if (g_fire) begin
