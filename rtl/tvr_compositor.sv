@@ -16,11 +16,15 @@
 //   fb_*: lane state of bundle number fb_bundle_o for tvr_leap_traverser (it follows the beats
 //   accepted at in_* by two cycles; ref/README.md section 5 allows stale feedback).
 //   frame_done_o pulses the cycle after the frame's last pixel is accepted at bp_*.
+//   MaxDimLog2 sizes the lane state and the pixel pipeline (steps, coordinates, counts);
+//   HasHitPos = 0 (a build without shading) keeps no hit position: hit_a/b/k read 0.
 //   Mirrors tvr::Compositor in ref/.
 module tvr_compositor #(
   parameter int unsigned Lanes   = 4,
   parameter int unsigned BundleW = 19,
-  parameter int unsigned DivStageBits = 4   // divider iterations per stage (tvr_div_pipe)
+  parameter int unsigned DivStageBits = 4,  // divider iterations per stage (tvr_div_pipe)
+  parameter int unsigned MaxDimLog2   = 8,  // volume dims up to 2^MaxDimLog2: sizes the lane state
+  parameter bit          HasHitPos    = 1'b1 // 0: hit_a/b/k are not kept and read 0 (no shading)
 ) (
   input  logic                 clk_i,
   input  logic                 rst_ni,
@@ -46,13 +50,18 @@ module tvr_compositor #(
   output logic                 frame_done_o     // pulse: last pixel of the frame accepted
 );
   localparam int unsigned IdxW = (Lanes > 1) ? $clog2(Lanes) : 1;
+  // Field widths from the largest volume: a step, a coordinate (PosW) and a sample count
+  // (CntW) fit since dims <= 2^MaxDimLog2; a sum of counts 8-bit voxels fits SumW.
+  localparam int unsigned PosW = MaxDimLog2 + 1;   // 9 at MaxDimLog2 = 8
+  localparam int unsigned CntW = MaxDimLog2 + 1;
+  localparam int unsigned SumW = MaxDimLog2 + 8;
 
   // One lane's state, LaneW bits, fields MSB first: done, seen, hit, value[8], max[8], min[8],
-  // sum[16], count[9], acc_a/r/g/b[17 each], depth[9], hit_a/b/k[9 each].
-  localparam int unsigned LaneW = 156;
+  // sum[SumW], count[CntW], acc_a/r/g/b[17 each], depth[PosW], hit_a/b/k[PosW each].
+  localparam int unsigned LaneW = 3 + 24 + SumW + CntW + 68 + 4 * PosW;   // 156 at 8
   // The state at bundle start: all zero but min = 255.
-  localparam logic [LaneW-1:0] LaneReset = {3'b000, 8'd0, 8'd0, 8'd255, 16'd0, 9'd0, 68'd0,
-                                             9'd0, 27'd0};
+  localparam logic [LaneW-1:0] LaneReset = {3'b000, 8'd0, 8'd0, 8'd255, SumW'(0), CntW'(0),
+                                             68'd0, (4 * PosW)'(0)};
 
   function automatic logic [8:0] q8(input logic [7:0] x);
     q8 = {1'b0, x} + {8'd0, x[7]};
@@ -117,32 +126,32 @@ module tvr_compositor #(
     logic [7:0] c_value;
     logic [7:0] c_max;
     logic [7:0] c_min;
-    logic [15:0] c_sum;
-    logic [8:0] c_count;
+    logic [SumW-1:0] c_sum;
+    logic [CntW-1:0] c_count;
     logic [16:0] c_acc_a;
     logic [16:0] c_acc_r;
     logic [16:0] c_acc_g;
     logic [16:0] c_acc_b;
-    logic [8:0] c_depth;
-    logic [8:0] c_hit_a;
-    logic [8:0] c_hit_b;
-    logic [8:0] c_hit_k;
+    logic [PosW-1:0] c_depth;
+    logic [PosW-1:0] c_hit_a;
+    logic [PosW-1:0] c_hit_b;
+    logic [PosW-1:0] c_hit_k;
     logic n_done;
     logic n_seen;
     logic n_hit;
     logic [7:0] n_value;
     logic [7:0] n_max;
     logic [7:0] n_min;
-    logic [15:0] n_sum;
-    logic [8:0] n_count;
+    logic [SumW-1:0] n_sum;
+    logic [CntW-1:0] n_count;
     logic [16:0] n_acc_a;
     logic [16:0] n_acc_r;
     logic [16:0] n_acc_g;
     logic [16:0] n_acc_b;
-    logic [8:0] n_depth;
-    logic [8:0] n_hit_a;
-    logic [8:0] n_hit_b;
-    logic [8:0] n_hit_k;
+    logic [PosW-1:0] n_depth;
+    logic [PosW-1:0] n_hit_a;
+    logic [PosW-1:0] n_hit_b;
+    logic [PosW-1:0] n_hit_k;
     logic [7:0]  v, alpha;
     logic [31:0] e;
     logic [16:0] t, w, cr, cg, cb, acc_a_next;
@@ -199,8 +208,8 @@ module tvr_compositor #(
             set_pos  = 1'b1;
           end
           tvr_pkg::ModeAverage: begin
-            n_sum   = c_sum + {8'd0, v};
-            n_count = c_count + 9'd1;
+            n_sum   = c_sum + SumW'(v);
+            n_count = c_count + CntW'(1);
           end
           tvr_pkg::ModeMip: if (v > c_max) begin
             n_max  = v;
@@ -222,17 +231,18 @@ module tvr_compositor #(
         endcase
         if (set_pos) begin
           n_hit   = 1'b1;
-          n_depth = s0_beat_q.s;
-          n_hit_a = 9'(s0_beat_q.a + $signed(11'(l)));
-          n_hit_b = s0_beat_q.b;
-          n_hit_k = s0_beat_q.k;
+          n_depth = PosW'(s0_beat_q.s);
+          n_hit_a = PosW'(s0_beat_q.a + $signed(11'(l)));
+          n_hit_b = PosW'(s0_beat_q.b);
+          n_hit_k = PosW'(s0_beat_q.k);
         end
       end else if (s0_fire && is_leap && s0_mask_q[l] && !c_done) begin
-        if (cfg_i.mode == tvr_pkg::ModeAverage) n_count = c_count + s0_beat_q.n;
+        if (cfg_i.mode == tvr_pkg::ModeAverage) n_count = c_count + CntW'(s0_beat_q.n);
         if (cfg_i.mode == tvr_pkg::ModeMinIp)   n_seen  = 1'b1;
       end
       if (s0_fire && is_end)
         {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k} = LaneReset;
+      if (!HasHitPos) {n_hit_a, n_hit_b, n_hit_k} = '0;   // constant: no flip-flops
     end
     assign lane_d[l*LaneW +: LaneW] = {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k};
     assign fb_done_o[l]       = c_done;
@@ -296,16 +306,16 @@ module tvr_compositor #(
   logic [7:0] m_value;
   logic [7:0] m_max;
   logic [7:0] m_min;
-  logic [15:0] m_sum;
-  logic [8:0] m_count;
+  logic [SumW-1:0] m_sum;
+  logic [CntW-1:0] m_count;
   logic [16:0] m_acc_a;
   logic [16:0] m_acc_r;
   logic [16:0] m_acc_g;
   logic [16:0] m_acc_b;
-  logic [8:0] m_depth;
-  logic [8:0] m_hit_a;
-  logic [8:0] m_hit_b;
-  logic [8:0] m_hit_k;
+  logic [PosW-1:0] m_depth;
+  logic [PosW-1:0] m_hit_a;
+  logic [PosW-1:0] m_hit_b;
+  logic [PosW-1:0] m_hit_k;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) m_valid_q <= 1'b0;
     else if (pre_adv) m_valid_q <= out_busy_q;
@@ -323,10 +333,10 @@ module tvr_compositor #(
   logic        f1_valid_q, f1_last_q;
   logic [8:0]  f1_y_a, f1_y_r, f1_y_g, f1_y_b;   // (X * 255)[23:15]; X * 255 < 2^24
   logic [7:0]  f1_gray;
-  logic [15:0] f1_depth;
-  logic [8:0]  f1_hit_a, f1_hit_b, f1_hit_k;
-  logic [23:0] f1_num;
-  logic [8:0]  f1_den;
+  logic        f1_nohit;                         // depth 16'hFFFF
+  logic [PosW-1:0] f1_depth, f1_hit_a, f1_hit_b, f1_hit_k;
+  logic [SumW+7:0] f1_num;
+  logic [CntW-1:0] f1_den;
 
   function automatic logic [24:0] times255(input logic [16:0] x);
     times255 = {x, 8'd0} - {8'd0, x};
@@ -358,11 +368,12 @@ module tvr_compositor #(
       f1_y_g    <= m_y_g[23:15];
       f1_y_b    <= m_y_b[23:15];
       f1_gray   <= m_gray;
-      f1_depth  <= (m_hit && cfg_i.mode != tvr_pkg::ModeAverage) ? {7'd0, m_depth} : 16'hFFFF;
+      f1_nohit  <= !m_hit || cfg_i.mode == tvr_pkg::ModeAverage;
+      f1_depth  <= m_depth;
       f1_hit_a  <= m_hit_a;
       f1_hit_b  <= m_hit_b;
       f1_hit_k  <= m_hit_k;
-      f1_num    <= {m_sum, m_count[8:1]};
+      f1_num    <= {m_sum, 8'(m_count[CntW-1:1])};
       f1_den    <= m_count;
     end
   end
@@ -373,25 +384,25 @@ module tvr_compositor #(
     round8 = 8'(({1'b0, y_hi} + 10'd1) >> 1);   // (y + 32768) >> 16, y_hi <= 510
   endfunction
 
-  logic        f2_valid_q, f2_last_q;
-  tvr_pkg::bp_pixel_t f2_pixel_q;
-  logic [23:0] f2_num_q;
-  logic [8:0]  f2_den_q;
+  // The pixel as it travels to the output register: {hit_a, hit_b, hit_k, last, nohit, depth,
+  // rgba} (the hit fields only with HasHitPos); depth is 16'hFFFF when nohit, else the step.
+  localparam int unsigned CoreTagW = 2 + PosW + 32;
+  localparam int unsigned TagW     = CoreTagW + (HasHitPos ? 3 * PosW : 0);
+  logic            f2_valid_q;
+  logic [TagW-1:0] f2_tag_q;
+  logic [SumW+7:0] f2_num_q;
+  logic [CntW-1:0] f2_den_q;
+  logic [31:0]     f1_rgba;
+  assign f1_rgba = (cfg_i.mode == tvr_pkg::ModeComposite) ?
+                   {round8(f1_y_a), round8(f1_y_b), round8(f1_y_g), round8(f1_y_r)} :
+                   {8'd255, f1_gray, f1_gray, f1_gray};
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) f2_valid_q <= 1'b0;
     else if (pre_adv) f2_valid_q <= f1_valid_q;
   end
   always_ff @(posedge clk_i) begin
     if (pre_adv && f1_valid_q) begin
-      f2_last_q <= f1_last_q;
-      if (cfg_i.mode == tvr_pkg::ModeComposite)
-        f2_pixel_q.rgba <= {round8(f1_y_a), round8(f1_y_b), round8(f1_y_g), round8(f1_y_r)};
-      else
-        f2_pixel_q.rgba <= {8'd255, f1_gray, f1_gray, f1_gray};
-      f2_pixel_q.depth <= f1_depth;
-      f2_pixel_q.hit_a <= f1_hit_a;
-      f2_pixel_q.hit_b <= f1_hit_b;
-      f2_pixel_q.hit_k <= f1_hit_k;
+      f2_tag_q <= TagW'({f1_hit_a, f1_hit_b, f1_hit_k, f1_last_q, f1_nohit, f1_depth, f1_rgba});
       f2_num_q <= f1_num;
       f2_den_q <= f1_den;
     end
@@ -399,27 +410,43 @@ module tvr_compositor #(
 
   // ---- divider: mean88 = num / count (num < count * 2^16, count 0 -> 0); the pixel rides
   // along as the tag.
-  localparam int unsigned TagW = 76;   // {last, bp_pixel_t}
-  logic              dv_valid, dv_last;
+  logic              dv_valid, dv_last, dv_nohit;
   logic [15:0]       dv_mean88;
-  tvr_pkg::bp_pixel_t dv_pixel;
+  logic [PosW-1:0]   dv_depth, dv_hit_a, dv_hit_b, dv_hit_k;
+  logic [31:0]       dv_rgba;
+  logic [TagW-1:0]   dv_tag;
+  assign {dv_last, dv_nohit, dv_depth, dv_rgba} = dv_tag[CoreTagW-1:0];
+  if (HasHitPos) begin : g_hit_tag
+    assign {dv_hit_a, dv_hit_b, dv_hit_k} = dv_tag[TagW-1:CoreTagW];
+  end else begin : g_no_hit_tag
+    assign {dv_hit_a, dv_hit_b, dv_hit_k} = '0;
+  end
   tvr_div_pipe #(
-    .NumW(24), .DenW(9), .QuotW(16), .StageBits(DivStageBits), .TagW(TagW)
+    .NumW(SumW + 8), .DenW(CntW), .QuotW(16), .StageBits(DivStageBits), .TagW(TagW)
   ) u_div (
     .clk_i, .rst_ni,
     .in_valid_i  (f2_valid_q),
     .in_ready_o  (pre_adv),
     .num_i       (f2_num_q),
     .den_i       (f2_den_q),
-    .tag_i       ({f2_last_q, f2_pixel_q}),
+    .tag_i       (f2_tag_q),
     .out_valid_o (dv_valid),
     .out_ready_i (out_adv),
     .quot_o      (dv_mean88),
-    .tag_o       ({dv_last, dv_pixel})
+    .tag_o       (dv_tag)
   );
 
   // ---- output register: average's value = (mean88 + 128) >> 8 (mean88 <= 65280: < 256).
   logic out_last_q;
+  logic [31:0]       out_rgba_q;
+  logic [15:0]       out_depth_q;
+  logic [3*PosW-1:0] out_hit_q;
+  // Without HasHitPos the hit fields are constant 0 and no stage keeps them.
+  assign bp_pixel_o.rgba  = out_rgba_q;
+  assign bp_pixel_o.depth = out_depth_q;
+  assign bp_pixel_o.hit_a = HasHitPos ? 9'(out_hit_q[2*PosW +: PosW]) : 9'd0;
+  assign bp_pixel_o.hit_b = HasHitPos ? 9'(out_hit_q[PosW +: PosW]) : 9'd0;
+  assign bp_pixel_o.hit_k = HasHitPos ? 9'(out_hit_q[0 +: PosW]) : 9'd0;
   logic [8:0] dv_round;
   assign dv_round = dv_mean88[15:7] + 9'd1;
   assign out_adv  = !bp_valid_o || bp_ready_i;
@@ -434,14 +461,16 @@ module tvr_compositor #(
   end
   always_ff @(posedge clk_i) begin
     if (out_adv && dv_valid) begin
-      out_last_q <= dv_last;
-      bp_pixel_o <= dv_pixel;
-      if (cfg_i.mode == tvr_pkg::ModeAverage)
-        bp_pixel_o.rgba <= {8'd255, dv_round[8:1], dv_round[8:1], dv_round[8:1]};
+      out_last_q  <= dv_last;
+      out_rgba_q  <= (cfg_i.mode == tvr_pkg::ModeAverage) ?
+                     {8'd255, dv_round[8:1], dv_round[8:1], dv_round[8:1]} : dv_rgba;
+      out_depth_q <= dv_nohit ? 16'hFFFF : 16'(dv_depth);
+      out_hit_q   <= {dv_hit_a, dv_hit_b, dv_hit_k};
     end
   end
 
   logic unused;
   assign unused = ^{cfg_i, lut_wr_i, m_done, m_y_a[24], m_y_a[14:0], m_y_r[24], m_y_r[14:0],
-                    m_y_g[24], m_y_g[14:0], m_y_b[24], m_y_b[14:0], dv_mean88[6:0], dv_round[0]};
+                    m_y_g[24], m_y_g[14:0], m_y_b[24], m_y_b[14:0], dv_mean88[6:0], dv_round[0],
+                    out_hit_q};
 endmodule

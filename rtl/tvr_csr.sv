@@ -2,17 +2,22 @@
 //   holding the frame configuration, the LUT write port, STATUS and the event counters.
 //   Register map: rtl/README.md and the Reg* localparams of tvr_pkg; the host side is
 //   ref/include/tvr/regmap.h (tvr::register_writes), the validation twin is
-//   tvr::FrameConfig::validate() (ref/src/frame_config.cpp).
-//   - Config registers keep only their defined bits (readback shows exactly those) and are
-//     write-protected while BUSY (the write answers SLVERR and changes nothing).
+//   tvr::FrameConfig::validate() (ref/src/frame_config.cpp) and tvr::config_error_code().
+//   - Config registers keep only their defined bits and are write-protected while BUSY (the
+//     write answers SLVERR and changes nothing). Each is held twice: in flip-flops, which drive
+//     cfg_o, and in a block RAM shadow (one 32-bit word per register), which the AXI read
+//     answers from, so there is no wide read-back mux. A word never written since reset reads
+//     0 (one flag per register); its first write stores the unstrobed bytes as 0.
 //   - cfg_err_o: the code of the first failing check, in the order of FrameConfig::validate().
 //   - CTRL.START (bit 0) and CTRL.SCAN (bit 1) become one-cycle pulses when not BUSY.
 //   - LUT_DATA drives lut_wr_o for one cycle with the LUT_ADDR table/index, then index + 1.
 //   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
 //   - Counters clear at START and count while frame_i is high.
 //   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1, 31:28 MaxDimLog2.
-//   FEATURES: 0 HasShade, 1 HasSlice. The registers of a part the build leaves out take writes
-//   and read 0; a frame that needs the part fails with error 8, and their checks are skipped.
+//   FEATURES: 0 HasShade, 1 HasSlice, 2 HasLeap, 3 HasBilinear. The registers of a part the
+//   build leaves out take writes and read 0; a frame that needs the part fails with error 8,
+//   and their checks are skipped. Without HasLeap, CNT_LEAPS / CNT_LEAP_STEPS read 0 and
+//   BRICKS_VALID stays 0 (tvr_top ends a CTRL.SCAN with error 8).
 module tvr_csr #(
   parameter int unsigned Lanes     = 4,
   parameter int unsigned BrickLog2 = 3,
@@ -20,7 +25,9 @@ module tvr_csr #(
   parameter int unsigned MaxBpH    = 512,
   parameter int unsigned MaxDimLog2 = 8,    // dims above 2^MaxDimLog2: error 1
   parameter bit          HasShade   = 1'b1,  // tvr_shade is built (else MODE.shade: error 8)
-  parameter bit          HasSlice   = 1'b1   // tvr_slice is built (else OP = slice: error 8)
+  parameter bit          HasSlice   = 1'b1,  // tvr_slice is built (else OP = slice: error 8)
+  parameter bit          HasLeap    = 1'b1,  // space leaping is built (else render + MODE.leap: error 8)
+  parameter bit          HasBilinear = 1'b1  // the bilinear warp is built (else render + MODE.bilinear: error 8)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -129,6 +136,7 @@ module tvr_csr #(
 
   // ---------------------------------------------------------------- AXI4-Lite write channel
   logic        aw_hold_q, w_hold_q, bvalid_q;
+  logic        rvalid_q;  // read channel (below)
   logic [11:0] awaddr_q;
   logic [31:0] wdata_q;
   logic [3:0]  wstrb_q;
@@ -143,7 +151,11 @@ module tvr_csr #(
   logic [5:0]  wr_idx;
   logic        wr_low, wr_ctrl, wr_lut_data, wr_cfg;
   logic [31:0] wr_strb_mask;
-  assign wr_fire      = aw_hold_q && w_hold_q && !bvalid_q;
+  // A write waits one cycle while a read of the same address is accepted, so the shadow RAM
+  // never reads and writes one word in the same cycle (the read answers the old value).
+  logic wr_read_clash;
+  assign wr_read_clash = s_axil_arvalid && !rvalid_q && s_axil_araddr[11:2] == awaddr_q[11:2];
+  assign wr_fire      = aw_hold_q && w_hold_q && !bvalid_q && !wr_read_clash;
   assign wr_idx       = awaddr_q[7:2];
   assign wr_low       = awaddr_q[11:8] == 4'd0;
   assign wr_ctrl      = wr_low && awaddr_q == tvr_pkg::RegCtrl;
@@ -183,22 +195,75 @@ module tvr_csr #(
   end
 
   // ---------------------------------------------------------------- configuration registers
-  // Each register merges the write strobes with its own old value (no read-back mux).
-  logic [NumSlots*32-1:0] regs_q;
-  function automatic logic [31:0] merged(input logic [31:0] old);
-    merged = (old & ~wr_strb_mask) | (wdata_q & wr_strb_mask);
+  // Flip-flop copy: only the stored bits exist; each byte is loaded from wdata_q when written.
+  localparam logic [11:0] LutAddr = tvr_pkg::RegLutAddr;
+  localparam logic [5:0]  LutSlot = LutAddr[7:2];
+  // The registers the shadow RAM answers for: every configuration register but LUT_ADDR.
+  function automatic logic shadowed(input logic [5:0] idx);
+    shadowed = reg_mask(idx) != 32'd0 && idx != LutSlot;
   endfunction
 
+  logic cfg_we;  // an accepted write to a configuration register (LUT_ADDR included)
+  assign cfg_we = wr_fire && wr_cfg && !busy_i;
+
+  logic [NumSlots*32-1:0] regs_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       regs_q <= '0;
-    end else if (wr_fire && wr_cfg && !busy_i) begin
+    end else if (cfg_we) begin
       for (int unsigned i = 0; i < NumSlots; i++) begin
-        if (wr_idx == i[5:0]) regs_q[i*32 +: 32] <= merged(regs_q[i*32 +: 32]) & stored_mask(i[5:0]);
+        for (int unsigned b = 0; b < 4; b++) begin
+          if (shadowed(i[5:0]) && wr_idx == i[5:0] && wstrb_q[b])
+            regs_q[i*32 + b*8 +: 8] <= 8'((wdata_q & stored_mask(i[5:0])) >> (b*8));
+        end
+      end
+    end
+  end
+
+  // LUT_ADDR: 9:0 index (advances after each LUT_DATA), 17:16 table.
+  logic [9:0] lut_addr_idx_q;
+  logic [1:0] lut_addr_sel_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      lut_addr_idx_q <= '0;
+      lut_addr_sel_q <= '0;
+    end else if (cfg_we) begin
+      if (wr_idx == LutSlot) begin
+        if (wstrb_q[0]) lut_addr_idx_q[7:0] <= wdata_q[7:0];
+        if (wstrb_q[1]) lut_addr_idx_q[9:8] <= wdata_q[9:8];
+        if (wstrb_q[2]) lut_addr_sel_q      <= wdata_q[17:16];
       end
     end else if (lut_wr_o.we) begin
-      // LUT_DATA: the index advances
-      regs_q[(tvr_pkg::RegLutAddr / 4) * 32 +: 10] <= lut_wr_o.idx + 10'd1;
+      lut_addr_idx_q <= lut_wr_o.idx + 10'd1;
+    end
+  end
+
+  // Shadow RAM for the read-back (NumSlots x 32, one write and one read port) and one
+  // written-since-reset flag per shadowed register.
+  (* no_rw_check *)  // a word is never read and written in the same cycle (wr_read_clash)
+  logic [31:0]         shadow_q [NumSlots];
+  logic [NumSlots-1:0] written_q;
+  logic                shadow_we;
+  logic [3:0]          shadow_be;
+  logic [31:0]         shadow_wdata;
+  assign shadow_we    = cfg_we && wr_idx != LutSlot;
+  assign shadow_be    = written_q[wr_idx] ? wstrb_q : 4'hF;
+  assign shadow_wdata = wdata_q & wr_strb_mask & stored_mask(wr_idx);
+
+  always_ff @(posedge clk_i) begin
+    if (shadow_we) begin
+      for (int unsigned b = 0; b < 4; b++) begin
+        if (shadow_be[b]) shadow_q[wr_idx][b*8 +: 8] <= shadow_wdata[b*8 +: 8];
+      end
+    end
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      written_q <= '0;
+    end else if (shadow_we) begin
+      for (int unsigned i = 0; i < NumSlots; i++) begin
+        if (shadowed(i[5:0]) && wr_idx == i[5:0]) written_q[i] <= 1'b1;
+      end
     end
   end
 
@@ -247,7 +312,6 @@ module tvr_csr #(
   logic [31:0] r_slice_tx;
   logic [31:0] r_slice_ty;
   logic [31:0] r_slice_tz;
-  logic [17:0] r_lut_addr;
   assign r_op = regs_q[(tvr_pkg::RegOp / 4) * 32 +: 1];
   assign r_vol_dims = regs_q[(tvr_pkg::RegVolDims / 4) * 32 +: 24];
   assign r_vol_sy = regs_q[(tvr_pkg::RegVolSy / 4) * 32 +: 17];
@@ -292,13 +356,13 @@ module tvr_csr #(
   assign r_slice_tx = regs_q[(tvr_pkg::RegSliceTx / 4) * 32 +: 32];
   assign r_slice_ty = regs_q[(tvr_pkg::RegSliceTy / 4) * 32 +: 32];
   assign r_slice_tz = regs_q[(tvr_pkg::RegSliceTz / 4) * 32 +: 32];
-  assign r_lut_addr = regs_q[(tvr_pkg::RegLutAddr / 4) * 32 +: 18];
 
-  // The reserved gaps between fields.
+  // The reserved gaps between fields and the slots that hold no register (constant 0).
+  logic unused_slots;
+  assign unused_slots = ^regs_q;
   logic unused_reserved;
   assign unused_reserved = ^{r_axes[3:2], r_mode[11:9], r_mode[3], r_n_scale[19], r_n_scale[9],
-                             r_g_scale[19], r_g_scale[9], r_ka_kd_ks[19], r_ka_kd_ks[9],
-                             r_lut_addr[15:10]};
+                             r_g_scale[19], r_g_scale[9], r_ka_kd_ks[19], r_ka_kd_ks[9]};
 
   always_comb begin
     cfg_o = '0;
@@ -323,10 +387,10 @@ module tvr_csr #(
     cfg_o.bp_w          = r_bp_size[15:0];
     cfg_o.bp_h          = r_bp_size[31:16];
     cfg_o.mode          = r_mode[2:0];
-    cfg_o.leap          = r_mode[4];
+    cfg_o.leap          = HasLeap && r_mode[4];
     cfg_o.shade         = r_mode[5];
     cfg_o.gradient      = r_mode[6];
-    cfg_o.bilinear      = r_mode[7];
+    cfg_o.bilinear      = HasBilinear && r_mode[7];
     cfg_o.trilinear     = r_mode[8];
     cfg_o.smooth_k      = r_mode[15:12];
     cfg_o.max_jump      = r_mode[19:16];
@@ -379,8 +443,8 @@ module tvr_csr #(
   always_ff @(posedge clk_i) begin
     if (wr_fire && wr_lut_data) begin
       lut_data_q <= wdata_q;
-      lut_sel_q  <= r_lut_addr[17:16];
-      lut_idx_q  <= r_lut_addr[9:0];
+      lut_sel_q  <= lut_addr_sel_q;
+      lut_idx_q  <= lut_addr_idx_q;
     end
   end
   assign lut_wr_o.we   = lut_we_q;
@@ -404,22 +468,13 @@ module tvr_csr #(
   assign start_o = start_q;
   assign scan_o  = scan_q;
 
-  logic done_q, error_q, bricks_valid_q;
+  logic done_q, error_q;
   logic [7:0] err_code_q;
-  function automatic logic changes(input logic [11:0] addr);  // the write changes register addr
-    logic [31:0] old;
-    old = regs_q[(addr / 4) * 32 +: 32];
-    changes = awaddr_q == addr && (merged(old) & reg_mask(addr[7:2])) != old;
-  endfunction
-  logic vol_change;
-  assign vol_change = wr_fire && wr_cfg && !busy_i && (changes(tvr_pkg::RegVolDims) ||
-                      changes(tvr_pkg::RegVolSy) || changes(tvr_pkg::RegVolSz));
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      done_q         <= 1'b0;
-      error_q        <= 1'b0;
-      err_code_q     <= 8'd0;
-      bricks_valid_q <= 1'b0;
+      done_q     <= 1'b0;
+      error_q    <= 1'b0;
+      err_code_q <= 8'd0;
     end else begin
       if (start_q) begin
         done_q     <= 1'b0;
@@ -430,49 +485,84 @@ module tvr_csr #(
         error_q    <= frame_err_i != 8'd0;
         err_code_q <= frame_err_i;
       end
-      if (vol_change || scan_q) bricks_valid_q <= 1'b0;
-      else if (scan_done_i) bricks_valid_q <= 1'b1;
     end
   end
-  assign bricks_valid_o = bricks_valid_q;
   assign irq_o = done_q;
 
-  // ---------------------------------------------------------------- configuration checks
-  // Same checks and order as tvr::FrameConfig::validate() (error codes in tvr_pkg).
-  logic [8:0]  nx, ny;
-  logic [16:0] sy_expect;
-  logic [25:0] sz_expect;
-  assign nx = {1'b0, cfg_o.nx_m1} + 9'd1;
-  assign ny = {1'b0, cfg_o.ny_m1} + 9'd1;
-  logic [9:0] nx_round;
-  assign nx_round  = 10'(nx) + 10'(Lanes - 1);
-  assign sy_expect = {7'd0, nx_round >> $clog2(Lanes)};
-  assign sz_expect = 26'(sy_expect) * 26'(ny);
+  // BRICKS_VALID: set by a finished scan, cleared by a scan and by a changed volume geometry.
+  logic bricks_valid_q;
+  if (HasLeap) begin : g_bricks
+    // The write changes register addr: a strobed byte differs from its stored bits.
+    function automatic logic changes(input logic [11:0] addr);
+      changes = awaddr_q == addr &&
+                (((wdata_q & reg_mask(addr[7:2])) ^ regs_q[(addr / 4) * 32 +: 32]) & wr_strb_mask) != 32'd0;
+    endfunction
+    logic vol_change;
+    assign vol_change = cfg_we && (changes(tvr_pkg::RegVolDims) || changes(tvr_pkg::RegVolSy) ||
+                                   changes(tvr_pkg::RegVolSz));
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) bricks_valid_q <= 1'b0;
+      else if (vol_change || scan_q) bricks_valid_q <= 1'b0;
+      else if (scan_done_i) bricks_valid_q <= 1'b1;
+    end
+  end else begin : g_no_bricks
+    assign bricks_valid_q = 1'b0;
+    logic unused_scan_done;
+    assign unused_scan_done = scan_done_i;
+  end
+  assign bricks_valid_o = bricks_valid_q;
 
+  // ---------------------------------------------------------------- configuration checks
+  // Same checks and order as tvr::FrameConfig::validate() (error codes in tvr_pkg). Range
+  // checks against constants are plain logic (no carry chain).
+  function automatic logic above(input logic [15:0] v, input logic [15:0] c);  // v > c, c constant
+    logic gt, eq;
+    gt = 1'b0;
+    eq = 1'b1;
+    for (int i = 15; i >= 0; i--) begin
+      gt = gt || (eq && v[i] && !c[i]);
+      eq = eq && (v[i] == c[i]);
+    end
+    above = gt;
+  endfunction
   function automatic logic out_q14(input logic signed [15:0] v);  // outside -16384 .. 16384
-    out_q14 = v < -16'sd16384 || v > 16'sd16384;
+    out_q14 = v[15] ? !v[14] : (v[14] && v[13:0] != 14'd0);
+  endfunction
+  function automatic logic above_256(input logic [8:0] v);
+    above_256 = v[8] && v[7:0] != 8'd0;
   endfunction
   function automatic logic bad_scale(input logic [8:0] v);          // outside 1 .. 256
-    bad_scale = v == 9'd0 || v > 9'd256;
+    bad_scale = v == 9'd0 || above_256(v);
+  endfunction
+  function automatic logic bad_origin(input logic signed [15:0] v);  // outside -255 .. 0
+    bad_origin = !(v == 16'sd0 || (v[15:8] == 8'hFF && v[7:0] != 8'd0));
+  endfunction
+  function automatic logic bad_view_dim(input logic [15:0] v);       // outside 1 .. 1024
+    bad_view_dim = v == 16'd0 || v[15:11] != 5'd0 || (v[10] && v[9:0] != 10'd0);
+  endfunction
+  function automatic logic big_dim(input logic [7:0] n_m1);          // n above 2^MaxDimLog2
+    big_dim = 9'(n_m1) >= 9'(1 << MaxDimLog2);
   endfunction
   function automatic logic bad_line(input logic [17:0] num, input logic [17:0] den,
                                     input logic [17:0] init);
     bad_line = den == 18'd0 || num > den || init >= den;
   endfunction
 
+  // Strides: SY = ceil(nx / P) = (nx - 1 + P) >> log2 P, SZ = SY * ny.
+  logic [9:0]  sy_expect;
+  logic [18:0] sz_expect;
+  assign sy_expect = (10'(cfg_o.nx_m1) + 10'(Lanes)) >> $clog2(Lanes);
+  assign sz_expect = 19'(sy_expect) * (19'(cfg_o.ny_m1) + 19'd1);
+
   logic bad_volume, bad_viewport, bad_bp_size, bad_bp_origin, bad_smooth_k, bad_surface;
-  logic bad_vectors, bad_k;
-  logic [8:0] nz;
-  assign nz = {1'b0, cfg_o.nz_m1} + 9'd1;
-  assign bad_volume   = cfg_o.stride_y != sy_expect || {1'b0, cfg_o.stride_z} != sz_expect ||
-                        32'(nx) > (32'd1 << MaxDimLog2) || 32'(ny) > (32'd1 << MaxDimLog2) ||
-                        32'(nz) > (32'd1 << MaxDimLog2);
-  assign bad_viewport = cfg_o.out_w == 16'd0 || cfg_o.out_h == 16'd0 ||
-                        cfg_o.out_w > 16'd1024 || cfg_o.out_h > 16'd1024;
+  logic bad_vectors, bad_k, bad_mode_range;
+  assign bad_volume   = cfg_o.stride_y != 17'(sy_expect) || cfg_o.stride_z != 25'(sz_expect) ||
+                        big_dim(cfg_o.nx_m1) || big_dim(cfg_o.ny_m1) || big_dim(cfg_o.nz_m1);
+  assign bad_mode_range = cfg_o.mode > tvr_pkg::ModeComposite;
+  assign bad_viewport = bad_view_dim(cfg_o.out_w) || bad_view_dim(cfg_o.out_h);
   assign bad_bp_size  = cfg_o.bp_w == 16'd0 || cfg_o.bp_h == 16'd0 ||
-                        32'(cfg_o.bp_w) > MaxBpW || 32'(cfg_o.bp_h) > MaxBpH;
-  assign bad_bp_origin = cfg_o.i0 < -16'sd255 || cfg_o.i0 > 16'sd0 ||
-                         cfg_o.j0 < -16'sd255 || cfg_o.j0 > 16'sd0;
+                        above(cfg_o.bp_w, 16'(MaxBpW)) || above(cfg_o.bp_h, 16'(MaxBpH));
+  assign bad_bp_origin = bad_origin(cfg_o.i0) || bad_origin(cfg_o.j0);
   assign bad_smooth_k = !(cfg_o.smooth_k == 4'd0 || cfg_o.smooth_k == 4'd3 || cfg_o.smooth_k == 4'd5);
   assign bad_surface  = cfg_o.shade && cfg_o.mode != tvr_pkg::ModeFirstHit &&
                         cfg_o.mode != tvr_pkg::ModeComposite;
@@ -480,31 +570,37 @@ module tvr_csr #(
                         bad_scale(cfg_o.gsc_a) || bad_scale(cfg_o.gsc_b) || bad_scale(cfg_o.gsc_k) ||
                         out_q14(cfg_o.light_a) || out_q14(cfg_o.light_b) || out_q14(cfg_o.light_k) ||
                         out_q14(cfg_o.view_a) || out_q14(cfg_o.view_b) || out_q14(cfg_o.view_k);
-  assign bad_k        = cfg_o.ka > 9'd256 || cfg_o.kd > 9'd256 || cfg_o.ks > 9'd256;
+  assign bad_k        = above_256(cfg_o.ka) || above_256(cfg_o.kd) || above_256(cfg_o.ks);
 
   // A part the build leaves out is checked first; its registers are not checked at all.
+  // MODE.leap and MODE.bilinear matter to a render only.
   logic bad_feature, bad_shade_regs;
-  assign bad_feature    = (!HasSlice && cfg_o.op_slice) || (!HasShade && cfg_o.shade);
+  assign bad_feature    = (!HasSlice && cfg_o.op_slice) || (!HasShade && cfg_o.shade) ||
+                          (!cfg_o.op_slice && ((!HasLeap && r_mode[4]) || (!HasBilinear && r_mode[7])));
   assign bad_shade_regs = HasShade && (out_q14(cfg_o.smooth_thr) || bad_vectors || bad_k);
 
   // The order of FrameConfig::validate(): the first failing check names the error.
   always_comb begin
     if (bad_feature)                                 cfg_err_o = tvr_pkg::ErrFeature;
     else if (bad_volume)                             cfg_err_o = tvr_pkg::ErrVolume;
-    else if (cfg_o.mode > tvr_pkg::ModeComposite)    cfg_err_o = tvr_pkg::ErrMode;
+    else if (bad_mode_range)                         cfg_err_o = tvr_pkg::ErrMode;
     else if (bad_viewport)                           cfg_err_o = tvr_pkg::ErrViewport;
     else if (cfg_o.op_slice)                         cfg_err_o = tvr_pkg::ErrNone;
     else if (cfg_o.k_axis == 2'd3)                   cfg_err_o = tvr_pkg::ErrAxes;
     else if (bad_line(cfg_o.a_num, cfg_o.a_den, cfg_o.a_init) ||
              bad_line(cfg_o.b_num, cfg_o.b_den, cfg_o.b_init)) cfg_err_o = tvr_pkg::ErrLine;
     else if (bad_bp_size || bad_bp_origin)           cfg_err_o = tvr_pkg::ErrBasePlane;
-    else if (cfg_o.opacity_limit > 17'd65536)        cfg_err_o = tvr_pkg::ErrParam;
+    else if (cfg_o.opacity_limit[16] && cfg_o.opacity_limit[15:0] != 16'd0) cfg_err_o = tvr_pkg::ErrParam;
     else if (bad_smooth_k || cfg_o.max_jump == 4'd0 || bad_surface) cfg_err_o = tvr_pkg::ErrMode;
     else if (bad_shade_regs)                         cfg_err_o = tvr_pkg::ErrParam;
     else                                             cfg_err_o = tvr_pkg::ErrNone;
   end
 
   // ---------------------------------------------------------------- counters
+  // Counter i at 0x100 + 4i; CNT_LEAPS (2) and CNT_LEAP_STEPS (3) exist only with HasLeap.
+  function automatic logic cnt_built(input int unsigned i);
+    cnt_built = HasLeap || (i != 2 && i != 3);
+  endfunction
   logic [NumCnt*32-1:0] cnt_q;
   logic [NumCnt*32-1:0] cnt_inc;
   always_comb begin
@@ -526,38 +622,56 @@ module tvr_csr #(
     end else if (start_q) begin
       cnt_q <= '0;
     end else if (frame_i) begin
-      for (int unsigned i = 0; i < NumCnt; i++) cnt_q[i*32 +: 32] <= cnt_q[i*32 +: 32] + cnt_inc[i*32 +: 32];
+      for (int unsigned i = 0; i < NumCnt; i++) begin
+        if (cnt_built(i)) cnt_q[i*32 +: 32] <= cnt_q[i*32 +: 32] + cnt_inc[i*32 +: 32];
+      end
     end
   end
 
   // ---------------------------------------------------------------- AXI4-Lite read channel
-  logic        rvalid_q;
-  logic [31:0] rdata_q;
+  logic [31:0] rdata_q, shadow_rd_q;
   logic [1:0]  rresp_q;
+  logic        rd_shadow_q;  // the answer is the shadow RAM's word
   assign s_axil_arready = !rvalid_q;
   assign s_axil_rvalid  = rvalid_q;
-  assign s_axil_rdata   = rdata_q;
+  assign s_axil_rdata   = rd_shadow_q ? shadow_rd_q : rdata_q;
   assign s_axil_rresp   = rresp_q;
 
+  // Decoded from the address fields: page (11:8), register (7:2), alignment (1:0).
+  logic        rd_fire, rd_page0, rd_page1, rd_aligned;
+  logic [5:0]  rd_idx;
   logic [31:0] rd_value;
-  logic        rd_ok;
+  logic        rd_ok, rd_shadow;
+  assign rd_fire    = s_axil_arvalid && s_axil_arready;
+  assign rd_page0   = s_axil_araddr[11:8] == 4'd0;
+  assign rd_page1   = s_axil_araddr[11:8] == 4'd1;
+  assign rd_aligned = s_axil_araddr[1:0] == 2'd0;
+  assign rd_idx     = s_axil_araddr[7:2];
+  logic [11:0] rd_slot;  // the aligned address
+  assign rd_slot    = {4'd0, rd_idx, 2'd0};
   always_comb begin
-    rd_value = 32'd0;
-    rd_ok    = 1'b1;
-    if (s_axil_araddr == tvr_pkg::RegStatus) begin
+    rd_value  = 32'd0;
+    rd_ok     = 1'b1;
+    rd_shadow = 1'b0;
+    if (rd_page0 && shadowed(rd_idx)) begin
+      rd_shadow = written_q[rd_idx];
+    end else if (rd_page0 && rd_idx == LutSlot) begin
+      rd_value = {14'd0, lut_addr_sel_q, 6'd0, lut_addr_idx_q};
+    end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegStatus) begin
       rd_value = {16'd0, err_code_q, 4'd0, bricks_valid_q, error_q, done_q, busy_i};
-    end else if (s_axil_araddr == tvr_pkg::RegId) begin
+    end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegId) begin
       rd_value = tvr_pkg::IdValue;
-    end else if (s_axil_araddr == tvr_pkg::RegParams) begin
+    end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegParams) begin
       rd_value = {4'(MaxDimLog2), 10'(MaxBpH - 1), 10'(MaxBpW - 1), 4'(BrickLog2), 4'(Lanes)};
-    end else if (s_axil_araddr == tvr_pkg::RegFeatures) begin
-      rd_value = {30'd0, HasSlice, HasShade};
-    end else if (s_axil_araddr == tvr_pkg::RegCtrl) begin
+    end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegFeatures) begin
+      rd_value = {28'd0, HasBilinear, HasLeap, HasSlice, HasShade};
+    end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegCtrl) begin
       rd_value = 32'd0;
-    end else if (s_axil_araddr[11:8] == 4'd0 && reg_mask(s_axil_araddr[7:2]) != 32'd0) begin
-      rd_value = regs_q[s_axil_araddr[7:2]*32 +: 32];
-    end else if (s_axil_araddr >= tvr_pkg::RegCntCycles && s_axil_araddr <= tvr_pkg::RegCntPixels) begin
-      rd_value = cnt_q[32'(s_axil_araddr[7:2]) * 32 +: 32];
+    end else if (rd_page1 && (rd_idx < 6'd9 || (rd_idx == 6'd9 && rd_aligned))) begin
+      // 0x100 .. 0x124 (NumCnt counters)
+      for (int unsigned i = 0; i < NumCnt; i++) begin
+        if (rd_idx[3:0] == i[3:0]) rd_value = cnt_q[i*32 +: 32];
+      end
     end else begin
       rd_ok = 1'b0;
     end
@@ -565,16 +679,27 @@ module tvr_csr #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      rvalid_q <= 1'b0;
-      rresp_q  <= 2'b00;
-    end else if (s_axil_arvalid && s_axil_arready) begin
-      rvalid_q <= 1'b1;
-      rresp_q  <= rd_ok ? 2'b00 : 2'b10;
+      rvalid_q    <= 1'b0;
+      rresp_q     <= 2'b00;
+      rd_shadow_q <= 1'b0;
+    end else if (rd_fire) begin
+      rvalid_q    <= 1'b1;
+      rresp_q     <= rd_ok ? 2'b00 : 2'b10;
+      rd_shadow_q <= rd_shadow;
     end else if (rvalid_q && s_axil_rready) begin
       rvalid_q <= 1'b0;
     end
   end
   always_ff @(posedge clk_i) begin
-    if (s_axil_arvalid && s_axil_arready) rdata_q <= rd_value;
+    if (rd_fire) begin
+      rdata_q     <= rd_value;
+      shadow_rd_q <= shadow_q[rd_idx];
+    end
+  end
+
+  // Without HasLeap the leap events are not counted.
+  if (!HasLeap) begin : g_no_leap_events
+    logic unused_leap_events;
+    assign unused_leap_events = ^{evt_leap_i, evt_leap_steps_i};
   end
 endmodule

@@ -93,7 +93,7 @@ package tvr_pkg;
   localparam logic [7:0] ErrMode     = 8'd5;  // mode > 4, smooth_k not 0/3/5, max_jump 0, shading a mode without a surface
   localparam logic [7:0] ErrAxes     = 8'd6;  // k_axis = 3
   localparam logic [7:0] ErrParam    = 8'd7;  // opacity, smoothing threshold, light/view, scales or ka/kd/ks out of range
-  localparam logic [7:0] ErrFeature  = 8'd8;  // OP = slice or MODE.shade in a build without that part
+  localparam logic [7:0] ErrFeature  = 8'd8;  // a frame needs a part the build leaves out (FEATURES)
 
   // The frame configuration as the registers hold it.
   typedef struct packed {

@@ -3,13 +3,17 @@
 //   banks) -> tvr_compositor, plus tvr_brick_scan, which shares the address unit and the
 //   memory ports to build the brick map (scan_i). start_i runs the template generator and the
 //   prefix-count build (about Nk + 257 cycles), then the bundles; done_o follows the last
-//   pixel. Scan and frame never overlap. Mirrors the base-plane part of tvr::render_frame.
+//   pixel. Scan and frame never overlap. HasLeap = 0 builds no brick scan and no brick map
+//   (the traverser walks every step, as MODE.leap = 0): scan_i is answered by scan_done_o in the
+//   next cycle, nothing is read. Mirrors the base-plane part of tvr::render_frame.
 module tvr_raycaster #(
   parameter int unsigned Lanes          = 4,
+  parameter bit          HasLeap        = 1'b1,  // 0: no space leaping, no brick scan
   parameter int unsigned BrickLog2      = 3,
   parameter int unsigned MemAddrW       = 24,
   parameter int unsigned MaxOutstanding = 16,
-  parameter int unsigned MaxDimLog2     = 8
+  parameter int unsigned MaxDimLog2     = 8,
+  parameter bit          HasShade       = 1'b1   // 0: no hit positions (tvr_shade is their only reader)
 ) (
   input  logic clk_i,
   input  logic rst_ni,
@@ -39,19 +43,16 @@ module tvr_raycaster #(
   localparam int unsigned BmAddrW = 3 * (MaxDimLog2 - BrickLog2);
 
   // ---------------------------------------------------------------- sequencing
-  logic scan_mode_q, tg_pending_q, pc_pending_q, frame_q;
+  logic scan_mode, tg_pending_q, pc_pending_q, frame_q;
   logic tg_done, prep_done, dispatch_start, empty_bp, comp_done;
   assign empty_bp = (cfg_i.bp_w == '0) || (cfg_i.bp_h == '0);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      scan_mode_q  <= 1'b0;
       tg_pending_q <= 1'b0;
       pc_pending_q <= 1'b0;
       frame_q      <= 1'b0;
     end else begin
-      if (scan_i) scan_mode_q <= 1'b1;
-      else if (scan_done_o) scan_mode_q <= 1'b0;
       if (start_i) begin
         tg_pending_q <= 1'b1;
         pc_pending_q <= 1'b1;
@@ -117,7 +118,8 @@ module tvr_raycaster #(
   logic [Lanes-1:0]     tr_mask, tr_alive;
 
   tvr_leap_traverser #(
-    .Lanes(Lanes), .BrickLog2(BrickLog2), .MaxDimLog2(MaxDimLog2), .BundleW(BundleW)
+    .Lanes(Lanes), .HasLeap(HasLeap), .BrickLog2(BrickLog2), .MaxDimLog2(MaxDimLog2),
+    .BundleW(BundleW)
   ) u_leap_traverser (
     .clk_i, .rst_ni, .cfg_i, .lut_wr_i,
     .prep_i           (start_i),
@@ -173,19 +175,19 @@ module tvr_raycaster #(
   logic               au_stall_req, au_stall_rsp;
   logic               co_ready;
 
-  assign au_in_valid  = scan_mode_q ? sc_valid : tr_valid;
-  assign au_in_beat   = scan_mode_q ? sc_beat  : tr_beat;
-  assign au_in_mask   = scan_mode_q ? sc_mask  : tr_mask;
-  assign au_in_alive  = scan_mode_q ? '0       : tr_alive;
-  assign sc_ready     = scan_mode_q && au_in_ready;
-  assign tr_ready     = !scan_mode_q && au_in_ready;
-  assign au_out_ready = scan_mode_q ? sc_in_ready : co_ready;
+  assign au_in_valid  = scan_mode ? sc_valid : tr_valid;
+  assign au_in_beat   = scan_mode ? sc_beat  : tr_beat;
+  assign au_in_mask   = scan_mode ? sc_mask  : tr_mask;
+  assign au_in_alive  = scan_mode ? '0       : tr_alive;
+  assign sc_ready     = scan_mode && au_in_ready;
+  assign tr_ready     = !scan_mode && au_in_ready;
+  assign au_out_ready = scan_mode ? sc_in_ready : co_ready;
 
   tvr_addr_unit #(
     .Lanes(Lanes), .MemAddrW(MemAddrW), .MaxOutstanding(MaxOutstanding)
   ) u_addr_unit (
     .clk_i, .rst_ni, .cfg_i,
-    .xyz_i           (scan_mode_q),
+    .xyz_i           (scan_mode),
     .in_valid_i      (au_in_valid),
     .in_ready_o      (au_in_ready),
     .in_beat_i       (au_in_beat),
@@ -206,36 +208,63 @@ module tvr_raycaster #(
     .evt_stall_req_o (au_stall_req),
     .evt_stall_rsp_o (au_stall_rsp)
   );
-  assign evt_samples_o   = scan_mode_q ? 4'd0 : au_samples;
-  assign evt_stall_req_o = !scan_mode_q && au_stall_req;
-  assign evt_stall_rsp_o = !scan_mode_q && au_stall_rsp;
+  assign evt_samples_o   = scan_mode ? 4'd0 : au_samples;
+  assign evt_stall_req_o = !scan_mode && au_stall_req;
+  assign evt_stall_rsp_o = !scan_mode && au_stall_rsp;
 
-  tvr_brick_scan #(
-    .Lanes(Lanes), .BrickLog2(BrickLog2), .MaxDimLog2(MaxDimLog2)
-  ) u_brick_scan (
-    .clk_i, .rst_ni, .cfg_i,
-    .start_i     (scan_i),
-    .done_o      (scan_done_o),
-    .busy_o      (sc_busy),
-    .out_valid_o (sc_valid),
-    .out_ready_i (sc_ready),
-    .out_beat_o  (sc_beat),
-    .out_mask_o  (sc_mask),
-    .in_valid_i  (scan_mode_q && au_out_valid),
-    .in_ready_o  (sc_in_ready),
-    .in_beat_i   (au_out_beat),
-    .in_mask_i   (au_out_mask),
-    .in_voxels_i (au_out_voxels),
-    .bm_we_o     (bm_we),
-    .bm_addr_o   (bm_addr),
-    .bm_data_o   (bm_data)
-  );
+  if (HasLeap) begin : g_leap
+    logic scan_mode_q;   // a brick scan owns the address unit
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) scan_mode_q <= 1'b0;
+      else if (scan_i) scan_mode_q <= 1'b1;
+      else if (scan_done_o) scan_mode_q <= 1'b0;
+    end
+    assign scan_mode = scan_mode_q;
+
+    tvr_brick_scan #(
+      .Lanes(Lanes), .BrickLog2(BrickLog2), .MaxDimLog2(MaxDimLog2)
+    ) u_brick_scan (
+      .clk_i, .rst_ni, .cfg_i,
+      .start_i     (scan_i),
+      .done_o      (scan_done_o),
+      .busy_o      (sc_busy),
+      .out_valid_o (sc_valid),
+      .out_ready_i (sc_ready),
+      .out_beat_o  (sc_beat),
+      .out_mask_o  (sc_mask),
+      .in_valid_i  (scan_mode && au_out_valid),
+      .in_ready_o  (sc_in_ready),
+      .in_beat_i   (au_out_beat),
+      .in_mask_i   (au_out_mask),
+      .in_voxels_i (au_out_voxels),
+      .bm_we_o     (bm_we),
+      .bm_addr_o   (bm_addr),
+      .bm_data_o   (bm_data)
+    );
+  end else begin : g_no_leap
+    // No brick map to build: a scan request is done in the next cycle.
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) scan_done_o <= 1'b0;
+      else         scan_done_o <= scan_i;
+    end
+    assign scan_mode   = 1'b0;
+    assign sc_valid    = 1'b0;
+    assign sc_beat     = '0;
+    assign sc_mask     = '0;
+    assign sc_in_ready = 1'b0;
+    assign sc_busy     = 1'b0;
+    assign bm_we       = 1'b0;
+    assign bm_addr     = '0;
+    assign bm_data     = '0;
+  end
 
   // ---------------------------------------------------------------- compositor
-  tvr_compositor #(.Lanes(Lanes), .BundleW(BundleW)) u_compositor (
+  tvr_compositor #(
+    .Lanes(Lanes), .BundleW(BundleW), .MaxDimLog2(MaxDimLog2), .HasHitPos(HasShade)
+  ) u_compositor (
     .clk_i, .rst_ni, .cfg_i, .lut_wr_i,
     .frame_start_i (start_i),
-    .in_valid_i    (!scan_mode_q && au_out_valid),
+    .in_valid_i    (!scan_mode && au_out_valid),
     .in_ready_o    (co_ready),
     .in_beat_i     (au_out_beat),
     .in_mask_i     (au_out_mask),
@@ -252,5 +281,5 @@ module tvr_raycaster #(
   );
 
   logic unused;
-  assign unused = ^{cfg_i, sc_busy};
+  assign unused = ^{cfg_i, sc_busy, sc_ready};
 endmodule

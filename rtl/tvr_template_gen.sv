@@ -24,66 +24,73 @@ module tvr_template_gen (
   typedef enum logic [1:0] {StIdle, StWalk, StFill} state_e;
   state_e state_q;
 
+  // The offsets only move away from 0 (one direction per line, a_neg / b_neg), so |off| is
+  // the number of steps taken so far and is also the largest |off|: the walk counts steps
+  // (cnt_*) and signs them for the template. The count stops at the last step s = Nk-1.
   logic [8:0]  nk;          // 1..256
+  logic        last_walk;   // s_q = Nk-1
   logic [8:0]  s_q;         // step (walk) or t (fill)
   logic [18:0] e_a_q, e_b_q;
-  logic signed [9:0] off_a_q, off_b_q;
-  logic [8:0]  max_a_q, max_b_q;   // largest |offset| so far
+  logic [8:0]  cnt_a_q, cnt_b_q;        // |off| at step s_q
+  logic        moved_a_q, moved_b_q;    // |off| grew at this step: a first crossing
 
+  logic [7:0] dim_m1;
   always_comb begin
     unique case (cfg_i.k_axis)
-      2'd0:    nk = {1'b0, cfg_i.nx_m1} + 9'd1;
-      2'd1:    nk = {1'b0, cfg_i.ny_m1} + 9'd1;
-      default: nk = {1'b0, cfg_i.nz_m1} + 9'd1;
+      2'd0:    dim_m1 = cfg_i.nx_m1;
+      2'd1:    dim_m1 = cfg_i.ny_m1;
+      default: dim_m1 = cfg_i.nz_m1;
     endcase
   end
+  assign nk        = {1'b0, dim_m1} + 9'd1;
+  assign last_walk = s_q[7:0] == dim_m1;   // s_q <= 255 while walking
 
-  // One line step: e += num; on e >= den, e -= den and off moves by one.
+  // One line step: e += num; on e >= den, e -= den and |off| grows by one. The subtraction
+  // gives the comparison too (its borrow).
   logic [18:0] e_a_sum, e_b_sum;
+  logic [19:0] e_a_diff, e_b_diff;
   logic        step_a, step_b;
-  assign e_a_sum = e_a_q + {1'b0, cfg_i.a_num};
-  assign e_b_sum = e_b_q + {1'b0, cfg_i.b_num};
-  assign step_a  = e_a_sum >= {1'b0, cfg_i.a_den};
-  assign step_b  = e_b_sum >= {1'b0, cfg_i.b_den};
-
-  logic [8:0] abs_a, abs_b;
-  assign abs_a = off_a_q[9] ? 9'(-off_a_q) : off_a_q[8:0];
-  assign abs_b = off_b_q[9] ? 9'(-off_b_q) : off_b_q[8:0];
+  assign e_a_sum  = e_a_q + {1'b0, cfg_i.a_num};
+  assign e_b_sum  = e_b_q + {1'b0, cfg_i.b_num};
+  assign e_a_diff = {1'b0, e_a_sum} - {2'b00, cfg_i.a_den};
+  assign e_b_diff = {1'b0, e_b_sum} - {2'b00, cfg_i.b_den};
+  assign step_a   = !e_a_diff[19];
+  assign step_b   = !e_b_diff[19];
 
   always_comb begin
     tpl_we_o       = (state_q == StWalk);
     tpl_addr_o     = s_q[7:0];
-    tpl_a_o        = off_a_q;
-    tpl_b_o        = off_b_q;
+    tpl_a_o        = cfg_i.a_neg ? -{1'b0, cnt_a_q} : {1'b0, cnt_a_q};
+    tpl_b_o        = cfg_i.b_neg ? -{1'b0, cnt_b_q} : {1'b0, cnt_b_q};
     cross_a_we_o   = 1'b0;
     cross_b_we_o   = 1'b0;
-    cross_a_addr_o = abs_a;
-    cross_b_addr_o = abs_b;
+    cross_a_addr_o = cnt_a_q;
+    cross_b_addr_o = cnt_b_q;
     cross_data_o   = s_q;
     if (state_q == StWalk) begin
       // |off| grows by at most one per step: each new value is a first crossing.
-      cross_a_we_o = (s_q == 9'd0) || (abs_a > max_a_q);
-      cross_b_we_o = (s_q == 9'd0) || (abs_b > max_b_q);
+      cross_a_we_o = (s_q == 9'd0) || moved_a_q;
+      cross_b_we_o = (s_q == 9'd0) || moved_b_q;
     end else if (state_q == StFill) begin
       cross_a_addr_o = s_q;
       cross_b_addr_o = s_q;
       cross_data_o   = nk;
-      cross_a_we_o   = s_q > max_a_q;
-      cross_b_we_o   = s_q > max_b_q;
+      cross_a_we_o   = s_q > cnt_a_q;
+      cross_b_we_o   = s_q > cnt_b_q;
     end
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      state_q <= StIdle;
-      s_q     <= '0;
-      done_o  <= 1'b0;
-      e_a_q   <= '0;
-      e_b_q   <= '0;
-      off_a_q <= '0;
-      off_b_q <= '0;
-      max_a_q <= '0;
-      max_b_q <= '0;
+      state_q   <= StIdle;
+      s_q       <= '0;
+      done_o    <= 1'b0;
+      e_a_q     <= '0;
+      e_b_q     <= '0;
+      cnt_a_q   <= '0;
+      cnt_b_q   <= '0;
+      moved_a_q <= 1'b0;
+      moved_b_q <= 1'b0;
     end else begin
       done_o <= 1'b0;
       unique case (state_q)
@@ -92,22 +99,20 @@ module tvr_template_gen (
           s_q     <= '0;
           e_a_q   <= {1'b0, cfg_i.a_init};
           e_b_q   <= {1'b0, cfg_i.b_init};
-          off_a_q <= '0;
-          off_b_q <= '0;
-          max_a_q <= '0;
-          max_b_q <= '0;
+          cnt_a_q <= '0;
+          cnt_b_q <= '0;
         end
         StWalk: begin
-          if (abs_a > max_a_q) max_a_q <= abs_a;
-          if (abs_b > max_b_q) max_b_q <= abs_b;
-          e_a_q <= step_a ? e_a_sum - {1'b0, cfg_i.a_den} : e_a_sum;
-          e_b_q <= step_b ? e_b_sum - {1'b0, cfg_i.b_den} : e_b_sum;
-          if (step_a) off_a_q <= cfg_i.a_neg ? off_a_q - 10'sd1 : off_a_q + 10'sd1;
-          if (step_b) off_b_q <= cfg_i.b_neg ? off_b_q - 10'sd1 : off_b_q + 10'sd1;
-          if (s_q + 9'd1 >= nk) begin
+          e_a_q     <= step_a ? e_a_diff[18:0] : e_a_sum;
+          e_b_q     <= step_b ? e_b_diff[18:0] : e_b_sum;
+          moved_a_q <= step_a;
+          moved_b_q <= step_b;
+          if (last_walk) begin
             state_q <= StFill;
             s_q     <= 9'd1;
           end else begin
+            if (step_a) cnt_a_q <= cnt_a_q + 9'd1;
+            if (step_b) cnt_b_q <= cnt_b_q + 9'd1;
             s_q <= s_q + 9'd1;
           end
         end

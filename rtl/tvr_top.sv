@@ -8,8 +8,9 @@
 //   DONE when the last pixel of the frame has been accepted on the stream. CTRL.SCAN alone
 //   rebuilds the brick map (BUSY, no DONE). Memory clients by priority: shade, raycaster, slice.
 //   HasShade / HasSlice = 0 leave tvr_shade (base-plane pixels go straight to the warp) or
-//   tvr_slice out of the build: a frame that needs them fails with error 8 (FEATURES says
-//   which parts are built). Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
+//   tvr_slice out of the build; HasLeap = 0 leaves space leaping (brick map, brick scan) out
+//   of tvr_raycaster, HasBilinear = 0 the bilinear filter out of tvr_warp. A frame that needs
+//   a left-out part fails with error 8 (FEATURES says which parts are built). Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
 module tvr_top #(
   parameter int unsigned Lanes          = 4,    // P: 1, 2, 4, 8
   parameter int unsigned BrickLog2      = 3,
@@ -19,7 +20,9 @@ module tvr_top #(
   parameter int unsigned MaxOutstanding = 32,   // memory requests in flight per bank
   parameter int unsigned MaxDimLog2     = 8,    // volume dims up to 2^MaxDimLog2 (brick map size)
   parameter bit          HasShade       = 1'b1, // normals, smoothing, Phong (tvr_shade)
-  parameter bit          HasSlice       = 1'b1  // oblique slices (tvr_slice)
+  parameter bit          HasSlice       = 1'b1, // oblique slices (tvr_slice)
+  parameter bit          HasLeap        = 1'b1, // space leaping (tvr_raycaster)
+  parameter bit          HasBilinear    = 1'b1  // bilinear warp (tvr_warp)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -80,7 +83,9 @@ module tvr_top #(
     .MaxBpH   (MaxBpH),
     .MaxDimLog2(MaxDimLog2),
     .HasShade (HasShade),
-    .HasSlice (HasSlice)
+    .HasSlice (HasSlice),
+    .HasLeap  (HasLeap),
+    .HasBilinear(HasBilinear)
   ) u_csr (
     .clk_i,
     .rst_ni,
@@ -152,8 +157,8 @@ module tvr_top #(
             state_d        = StRender;
           end
         end else if (csr_scan) begin
-          if (cfg_err == tvr_pkg::ErrVolume) begin
-            err_d   = tvr_pkg::ErrVolume;
+          if (!HasLeap || cfg_err == tvr_pkg::ErrVolume) begin  // no brick map to build, or bad strides
+            err_d   = HasLeap ? tvr_pkg::ErrVolume : tvr_pkg::ErrFeature;
             state_d = StFail;
           end else begin
             rc_scan_d = 1'b1;
@@ -253,7 +258,9 @@ module tvr_top #(
     .BrickLog2     (BrickLog2),
     .MemAddrW      (MemAddrW),
     .MaxOutstanding(MaxOutstanding),
-    .MaxDimLog2    (MaxDimLog2)
+    .MaxDimLog2    (MaxDimLog2),
+    .HasLeap       (HasLeap),
+    .HasShade      (HasShade)
   ) u_raycaster (
     .clk_i,
     .rst_ni,
@@ -324,7 +331,8 @@ module tvr_top #(
 
   tvr_warp #(
     .MaxBpW(MaxBpW),
-    .MaxBpH(MaxBpH)
+    .MaxBpH(MaxBpH),
+    .HasBilinear(HasBilinear)
   ) u_warp (
     .clk_i,
     .rst_ni,

@@ -2,9 +2,12 @@
 # make bench: the numbers behind the README's performance tables.
 #   1. software renderer: ms per 512x512 frame, 1 and 2 threads, every mode (tvr --stats);
 #   2. RTL: cycles per frame and samples per cycle from simulation (tvr-sim, tvr-sim-p1),
-#      engine and brain, P = 1 and 4, leaping on and off; simulation speed in cycles/s.
-# Writes BUILD/bench/software.txt, BUILD/bench/rtl.txt and BUILD/bench/cycles.txt (the engine
-# frame's cycles, read by make synth for frames per second).
+#      engine and brain, P = 1 and 4, leaping on and off; simulation speed in cycles/s;
+#   3. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
+#      projection, 32x32, nearest warp, no leaping.
+# Writes BUILD/bench/software.txt, BUILD/bench/rtl.txt, BUILD/bench/lite.txt and
+# BUILD/bench/cycles.txt (the engine frames' cycles, read by make synth for frames per second:
+# "engine" for the full core, "engine/12" for the reduced one).
 #   scripts/bench.sh [BUILD_DIR]      BENCH_QUICK=1: the RTL table for the engine only
 set -euo pipefail
 build=${1:-build}
@@ -88,6 +91,25 @@ sim_row() {  # dataset file view-array-name mode P leap
     done
   done
 } | tee "$dir/rtl.txt"
+
+echo
+echo "== RTL, the iCE40 board's core (tvr-sim-lite): engine CT / 12 (22x22x10), 32x32, nearest warp, no leaping =="
+{
+  printf "%-10s %10s %10s  %s\n" mode cycles samples check
+  for m in firsthit average mip minip composite; do
+    # shellcheck disable=SC2046
+    log=$("$build/tb/tvr-sim-lite" render "$engine" --downsample 12 "${view_engine[@]}" --viewport 32x32 \
+            --no-leap --warp nearest $(mode_args "$m") --lanes 1 --out "$tmp/l.png") \
+      || { echo "bench: tvr-sim-lite failed:"; echo "$log"; exit 1; } >&2
+    cycles=$(awk '$1 == "cycles" {print $2}' <<<"$log")
+    samples=$(awk '$1 == "samples" {print $2}' <<<"$log")
+    status=$(grep -q "PASS" <<<"$log" && echo PASS || echo FAIL)
+    printf "%-10s %10s %10s  %s\n" "$m" "$cycles" "$samples" "$status"
+    if [ "$m" = firsthit ]; then
+      echo "engine/12 mode=firsthit viewport=32x32 P=1 build=lite leap=off cycles=$cycles" >>"$dir/cycles.txt.new"
+    fi
+  done
+} | tee "$dir/lite.txt"
 mv "$dir/cycles.txt.new" "$dir/cycles.txt"
 echo
-echo "bench: tables in $dir/software.txt and $dir/rtl.txt; engine cycles for make synth in $dir/cycles.txt"
+echo "bench: tables in $dir/software.txt, $dir/rtl.txt and $dir/lite.txt; engine cycles for make synth in $dir/cycles.txt"

@@ -6,7 +6,7 @@
 # table says so). Environment: SYN_OUT (default build/synth), CYCLES (the cycles file),
 # SYN_TIMEOUT (seconds per tool run, default 7200: ECP5 placement alone took 52 min),
 # SYN_QUICK=1 (skip the larger ECP5 runs).
-#   iCE40 UP5K (iCEBreaker) P=1 MaxBp 32, iCE40 HX8K P=1 MaxBp 32,
+#   iCE40 UP5K (iCEBreaker) P=1 MaxBp 32, iCE40 HX8K P=1 MaxBp 32 (Yosys estimate),
 #   ECP5 85F (ULX3S) P=4 MaxBp 128 and P=8 MaxBp 128 (the largest P the core supports),
 #   XC7A100T (Arty A7) P=4 MaxBp 128 (Yosys estimate) and the AXI4 read master alone.
 set -uo pipefail
@@ -23,8 +23,8 @@ run() {
   "$@" --timeout "$tmo" >> "$log" 2>&1 || echo "synth:   (failed or did not fit: see its result.txt)" | tee -a "$log"
 }
 
-run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 8192 --freq 24
-run "$ROOT/scripts/synth_ice40.sh" --device hx8k --lanes 1 --maxbp 32 --voldepth 8192 --freq 24
+run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 32768 --freq 24
+run "$ROOT/scripts/synth_ice40.sh" --device hx8k --lanes 1 --maxbp 32 --voldepth 4096 --freq 24
 run "$ROOT/scripts/synth_ecp5.sh" --lanes 4 --maxbp 128 --voldepth 16384 --freq 20
 if [ "${SYN_QUICK:-0}" != 1 ]; then
   run "$ROOT/scripts/synth_ecp5.sh" --lanes 8 --maxbp 128 --voldepth 8192 --freq 20

@@ -18,9 +18,10 @@ FAMILIES = {
     "ice40": {
         "lut": {"SB_LUT4": 1},
         "ff": re.compile(r"^SB_DFF"),
-        "bram": {"SB_RAM40_4K": 1, "SB_SPRAM256KA": 1},
+        "bram": {"SB_RAM40_4K": 1},
         "dsp": {"SB_MAC16": 1},
         "bram_unit": "EBR 4 Kb",
+        "spram": {"SB_SPRAM256KA": 1},   # the UP5K's 256 Kb single-port RAMs, listed apart
     },
     "ecp5": {
         "lut": {"LUT4": 1, "CCU2C": 2, "TRELLIS_DPR16X4": 2},
@@ -50,13 +51,14 @@ def count_cells(family, stat_json):
         design = max(mods.values(), key=lambda m: m.get("num_cells", 0))
     cells = design.get("num_cells_by_type", {})
     fam = FAMILIES[family]
-    out = {"lut": 0.0, "ff": 0, "bram": 0.0, "dsp": 0}
+    out = {"lut": 0.0, "ff": 0, "bram": 0.0, "dsp": 0, "spram": 0}
     for name, n in cells.items():
         out["lut"] += fam["lut"].get(name, 0) * n
         if fam["ff"].match(name):
             out["ff"] += n
         out["bram"] += fam["bram"].get(name, 0) * n
         out["dsp"] += fam["dsp"].get(name, 0) * n
+        out["spram"] += fam.get("spram", {}).get(name, 0) * n
     return out
 
 
@@ -101,6 +103,8 @@ def cmd_result(out_dir, family, stat_json, pnr_log=None):
     res["ffs"] = str(c["ff"])
     res["brams"] = ("%g" % c["bram"])
     res["bram_unit"] = FAMILIES[family]["bram_unit"]
+    if c["spram"]:
+        res["sprams"] = str(c["spram"])
     res["dsps"] = str(c["dsp"])
     fmax, target, crit = parse_pnr(pnr_log)
     if fmax is not None:
@@ -129,8 +133,9 @@ def write_kv(path, res):
 
 
 def engine_cycles(cycles_txt):
-    """{P: cycles} of the engine CT frame. Accepted lines: `engine ... P=<p> ... cycles=<n>`
-    (also lanes=<p>); '#' starts a comment."""
+    """{(frame, P): cycles} of the engine CT frames. Accepted lines: `<frame> ... P=<p> ...
+    cycles=<n>` with a frame name containing "engine" ("engine": the full core's frame,
+    "engine/12": the reduced core's); also lanes=<p>; '#' starts a comment."""
     out = {}
     if not cycles_txt or not os.path.exists(cycles_txt):
         return None
@@ -143,7 +148,7 @@ def engine_cycles(cycles_txt):
             p = kv.get("P", kv.get("lanes"))
             n = kv.get("cycles")
             if p and n and p.isdigit() and n.isdigit():
-                out[int(p)] = int(n)
+                out[(line.split()[0], int(p))] = int(n)
     return out
 
 
@@ -165,17 +170,23 @@ def cmd_table(results_dir, cycles_txt=None):
         else:
             timing = r.get("timing", "not measured")
         lanes = r.get("lanes")
+        frame = r.get("frame", "engine")   # the cycles entry this build renders
+        key = (frame, int(lanes)) if lanes else None
         if cycles is None:
             fps = "n/a: %s absent" % (cycles_txt or "cycles file")
-        elif not lanes or int(lanes) not in cycles:
-            fps = "n/a: no engine P=%s entry" % lanes
+        elif key not in cycles:
+            fps = "n/a: no %s P=%s entry" % (frame, lanes)
         elif not fmax:
             fps = "n/a: no fmax"
         else:
-            fps = "%.2f" % (float(fmax) * 1e6 / cycles[int(lanes)])
+            fps = "%.2f" % (float(fmax) * 1e6 / cycles[key])
+            if frame != "engine":
+                fps += " (%s)" % frame
         brams = r.get("brams", "-")
         if "bram_unit" in r and brams != "-":
             brams = "%s x %s" % (brams, r["bram_unit"])
+            if r.get("sprams"):
+                brams += " + %s x SPRAM 256 Kb" % r["sprams"]
         table.append([r.get("target", "?"), r.get("config", "?"), r.get("luts", "-"),
                       r.get("ffs", "-"), brams, r.get("dsps", "-"), timing, fps,
                       r.get("status", "?")])

@@ -28,7 +28,8 @@ STATUS_BASE = 0xA0
 REG_CTRL, REG_STATUS, REG_ID, REG_PARAMS = 0x000, 0x004, 0x008, 0x00C
 REG_VOL_DIMS, REG_VOL_SY, REG_VOL_SZ, REG_OUT_SIZE, REG_CNT_CYCLES = 0x014, 0x018, 0x01C, 0x098, 0x100
 REG_OP, REG_MODE, REG_FEATURES = 0x010, 0x04C, 0x0C4
-FEATURE_SHADE, FEATURE_SLICE = 1 << 0, 1 << 1
+FEATURE_SHADE, FEATURE_SLICE, FEATURE_LEAP, FEATURE_BILINEAR = 1 << 0, 1 << 1, 1 << 2, 1 << 3
+MODE_LEAP, MODE_SHADE, MODE_BILINEAR = 1 << 4, 1 << 5, 1 << 7
 ID_VALUE = 0x54565201
 
 
@@ -266,9 +267,18 @@ def cmd_frame(board, args):
     if regs.get(REG_OP, 0) & 1 and not features & FEATURE_SLICE:
         raise HostError("%s: a slice, but this board's core is built without slices (FEATURES 0x%x)" %
                         (args.regs, features))
-    if regs.get(REG_OP, 0) & 1 == 0 and regs.get(REG_MODE, 0) & (1 << 5) and not features & FEATURE_SHADE:
+    render = regs.get(REG_OP, 0) & 1 == 0
+    mode = regs.get(REG_MODE, 0)
+    if mode & MODE_SHADE and not features & FEATURE_SHADE:
         raise HostError("%s: a shaded frame, but this board's core is built without shading (FEATURES 0x%x)" %
                         (args.regs, features))
+    if render and mode & MODE_BILINEAR and not features & FEATURE_BILINEAR:
+        raise HostError("%s: a bilinear warp, but this board's core has only the nearest warp (FEATURES 0x%x); "
+                        "dump the registers with --warp nearest" % (args.regs, features))
+    if render and mode & MODE_LEAP and not features & FEATURE_LEAP:
+        # Leaping changes no pixel, only the number of samples: render without it.
+        writes = [(a, d & ~MODE_LEAP if a == REG_MODE else d) for a, d in writes]
+        print("tvr_host: this board's core has no space leaping: MODE.leap cleared (the same image)")
     w, h = regs[REG_OUT_SIZE] & 0xFFFF, regs[REG_OUT_SIZE] >> 16
     board.write_many(writes)  # the last write is CTRL START
     t0 = time.monotonic()

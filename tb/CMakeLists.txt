@@ -1,5 +1,6 @@
-# The Verilator testbench: tvr_top verilated twice (P = 4 and P = 1, FST tracing), the frame
-# runner library tvr_sim (sim.h) and the CLIs tvr-sim (P = 4) and tvr-sim-p1 (P = 1).
+# The Verilator testbench: tvr_top verilated three times (P = 4, P = 1 and the reduced core of
+# the iCE40 board; FST tracing), the frame runner libraries tvr_sim (sim.h) and tvr_sim_lite,
+# and the CLIs tvr-sim (P = 4), tvr-sim-p1 (P = 1) and tvr-sim-lite (the reduced core).
 # The core's files come from rtl/rtl.f, the waivers from rtl/tvr.vlt.
 
 file(STRINGS ${CMAKE_SOURCE_DIR}/rtl/rtl.f _tvr_rtl_lines)
@@ -56,3 +57,29 @@ foreach(_p 4 1)
   target_link_libraries(${_exe} PRIVATE tvr_sim tvr_warnings)
   target_compile_definitions(${_exe} PRIVATE TVR_SIM_LANES=${_p})
 endforeach()
+
+# The reduced core of the iCE40 board (rtl/board/tvr_board_icebreaker.sv): P = 1, base plane
+# up to 32 x 32, dims up to 32, no shading, slices, leaping or bilinear warp. Its model is the
+# library tvr_sim_lite (sim_frame_lite) behind tvr-sim-lite and tests/rtl/units_lite.cmake.
+set(TVR_LITE_MAX_BP 32)
+set(TVR_LITE_MAX_DIM_LOG2 5)
+set_property(GLOBAL PROPERTY TVR_LITE_MAX_BP ${TVR_LITE_MAX_BP})
+set_property(GLOBAL PROPERTY TVR_LITE_MAX_DIM_LOG2 ${TVR_LITE_MAX_DIM_LOG2})
+add_library(tvr_sim_lite STATIC sim_lite.cpp)
+target_link_libraries(tvr_sim_lite PUBLIC tvr_sim)
+target_compile_definitions(tvr_sim_lite PUBLIC TVR_LITE_MAX_BP=${TVR_LITE_MAX_BP}
+                           TVR_LITE_MAX_DIM_LOG2=${TVR_LITE_MAX_DIM_LOG2})
+target_compile_options(tvr_sim_lite PRIVATE -Wno-unused-parameter)
+verilate(tvr_sim_lite
+  PREFIX Vtvr_top_lite
+  TOP_MODULE tvr_top
+  TRACE_FST
+  SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${TVR_RTL_SOURCES}
+  VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_LITE_MAX_BP}
+                 -GMaxBpH=${TVR_LITE_MAX_BP} -GMaxDimLog2=${TVR_LITE_MAX_DIM_LOG2} -GMaxOutstanding=4
+                 -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
+                 --x-assign unique --x-initial unique
+  OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+add_executable(tvr-sim-lite tvr_sim.cpp)
+target_link_libraries(tvr-sim-lite PRIVATE tvr_sim_lite tvr_warnings)
+target_compile_definitions(tvr-sim-lite PRIVATE TVR_SIM_LANES=1 TVR_SIM_LITE=1)

@@ -54,5 +54,7 @@ uint64_t default_cycle_limit(const tvr::FrameConfig& cfg, const SimOptions& opt)
 SimResult sim_frame(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 SimResult sim_frame_p4(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 SimResult sim_frame_p1(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
+// The reduced build (P = 1, the iCE40 board's core; library tvr_sim_lite).
+SimResult sim_frame_lite(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 
 }  // namespace tvr_tb

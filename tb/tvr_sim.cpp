@@ -21,7 +21,11 @@
 
 namespace {
 
+#ifdef TVR_SIM_LITE
+const char* kProgram = "tvr-sim-lite";
+#else
 const char* kProgram = TVR_SIM_LANES == 4 ? "tvr-sim" : "tvr-sim-p1";
+#endif
 
 std::string stem_of(const std::string& out) {
   const size_t slash = out.find_last_of('/'), dot = out.find_last_of('.');
@@ -144,7 +148,11 @@ int run(int argc, char** argv) {
   if (render) std::printf(", base plane %ux%u, k axis %c%s", cfg.bp_w, cfg.bp_h, "xyz"[cfg.k_axis], cfg.k_dir ? "-" : "+");
   std::printf("\n");
 
+#ifdef TVR_SIM_LITE
+  const tvr_tb::SimResult r = tvr_tb::sim_frame_lite(cfg, vol, sim);
+#else
   const tvr_tb::SimResult r = tvr_tb::sim_frame(cfg, vol, sim);
+#endif
   tvr::FrameResult ref;
   if (!no_compare) ref = tvr::render_frame(cfg, vol, o.threads);
   print_counters(r, ref.stats, render && !no_compare);
@@ -157,6 +165,11 @@ int run(int argc, char** argv) {
   }
   if (r.status & tvr::reg::kStatusError) {
     std::fprintf(stderr, "%s: FAIL: the core ended the frame with error code %u\n", kProgram, r.error_code);
+#ifdef TVR_SIM_LITE
+    std::fprintf(stderr, "%s: the reduced core has no shading, slices, leaping or bilinear warp (use --no-leap "
+                 "--warp nearest), dims up to %u and base planes up to %ux%u (--downsample fits a volume)\n",
+                 kProgram, 1u << TVR_LITE_MAX_DIM_LOG2, TVR_LITE_MAX_BP, TVR_LITE_MAX_BP);
+#endif
     return 1;
   }
   if (!o.out.empty()) tvr::write_image(o.out, r.image, color_kind(cfg));

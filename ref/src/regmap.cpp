@@ -102,7 +102,11 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
 uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max_bp_h, uint32_t max_dim,
                            uint32_t features) {
   const bool has_shade = (features & reg::kFeatureShade) != 0;
-  if ((c.op == Op::Slice && !(features & reg::kFeatureSlice)) || (c.shade && !has_shade)) return reg::kErrFeature;
+  const bool render = c.op != Op::Slice;
+  if ((!render && !(features & reg::kFeatureSlice)) || (c.shade && !has_shade) ||
+      (render && c.leap && !(features & reg::kFeatureLeap)) ||
+      (render && c.bilinear && !(features & reg::kFeatureBilinear)))
+    return reg::kErrFeature;
   const uint32_t sy = (c.dims[0] + c.lanes - 1) / c.lanes;
   if (c.stride_y != sy || c.stride_z != sy * c.dims[1]) return reg::kErrVolume;
   if (c.dims[0] > max_dim || c.dims[1] > max_dim || c.dims[2] > max_dim) return reg::kErrVolume;

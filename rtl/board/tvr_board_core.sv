@@ -13,8 +13,11 @@ module tvr_board_core #(
   parameter int unsigned MaxDimLog2     = 8,     // volume dims up to 2^MaxDimLog2
   parameter bit          HasShade       = 1'b1,  // tvr_top's shading (normals, Phong)
   parameter bit          HasSlice       = 1'b1,  // tvr_top's oblique slices
+  parameter bit          HasLeap        = 1'b1,  // tvr_top's space leaping
+  parameter bit          HasBilinear    = 1'b1,  // tvr_top's bilinear warp
   parameter int unsigned VolDepth       = 4096,  // volume words per bank (P * VolDepth voxels)
   parameter int unsigned VolLatency     = 1,     // tvr_bram_volume read latency: 1 or 2
+  parameter bit          VolSinglePort  = 1'b0,  // tvr_bram_volume as a single-port RAM (P = 1)
   parameter int unsigned ClksPerBit     = 50     // clock / baud
 ) (
   input  logic clk_i,
@@ -66,7 +69,8 @@ module tvr_board_core #(
   logic [Lanes*8-1:0]        mem_rsp_data;
 
   tvr_bram_volume #(
-    .Lanes(Lanes), .MemAddrW(MemAddrW), .Depth(VolDepth), .Latency(VolLatency)
+    .Lanes(Lanes), .MemAddrW(MemAddrW), .Depth(VolDepth), .Latency(VolLatency),
+    .SinglePort(VolSinglePort)
   ) u_volume (
     .clk_i, .rst_ni,
     .mem_req_valid_i(mem_req_valid), .mem_req_ready_o(mem_req_ready),
@@ -77,7 +81,7 @@ module tvr_board_core #(
   tvr_top #(
     .Lanes(Lanes), .BrickLog2(BrickLog2), .MemAddrW(MemAddrW), .MaxBpW(MaxBpW),
     .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .MaxDimLog2(MaxDimLog2),
-    .HasShade(HasShade), .HasSlice(HasSlice)
+    .HasShade(HasShade), .HasSlice(HasSlice), .HasLeap(HasLeap), .HasBilinear(HasBilinear)
   ) u_core (
     .clk_i, .rst_ni,
     .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),

@@ -1,18 +1,23 @@
 // tvr_board_icebreaker: iCEBreaker (iCE40 UP5K) top. The 12 MHz oscillator feeds an
 //   SB_PLL40_PAD (24 MHz core clock); the user button and PLL lock release the reset through
 //   tvr_reset_sync; tvr_board_core (UART bridge, on-chip volume, unchanged tvr_top) runs on it.
-//   The core is built without shading and slices (HasShade / HasSlice = 0) to save area: all
-//   five projections with leaping and the warp remain; the others fail with error 8.
+//   The core is built without shading, slices, space leaping and the bilinear warp (HasShade /
+//   HasSlice / HasLeap / HasBilinear = 0) to fit the UP5K's logic: all five projections and the
+//   nearest warp remain; a frame that needs a left-out part fails with error 8. The volume
+//   (32^3 voxels, the largest the build's dims allow) is in one SPRAM (single-port: a volume
+//   write holds the core's reads; the two never overlap in use).
 //   UART on the FTDI's second channel at Baud; LEDs: red = frame done (irq), green = UART.
 //   Pins: constraints/icebreaker.pcf. Twin: none (board plumbing).
 module tvr_board_icebreaker #(
   parameter int unsigned Lanes    = 1,
   parameter int unsigned MaxBpW   = 32,
   parameter int unsigned MaxBpH   = 32,
-  parameter int unsigned VolDepth = 8192,   // 8 K voxels: the engine CT downsampled by 12 fits
+  parameter int unsigned VolDepth = 32768,  // 32^3 voxels in one SB_SPRAM256KA (16 K x 16)
   parameter int unsigned MaxDimLog2 = 5,       // volume dims: 32^3 at most
   parameter bit          HasShade = 1'b0,
   parameter bit          HasSlice = 1'b0,
+  parameter bit          HasLeap  = 1'b0,
+  parameter bit          HasBilinear = 1'b0,
   parameter int unsigned Baud     = 1_000_000
 ) (
   input  logic CLK,      // 12 MHz
@@ -47,8 +52,9 @@ module tvr_board_icebreaker #(
   logic irq, rx_busy, tx_busy;
   tvr_board_core #(
     .Lanes(Lanes), .MemAddrW(16), .MaxBpW(MaxBpW), .MaxBpH(MaxBpH), .MaxOutstanding(4),
-    .MaxDimLog2(MaxDimLog2), .HasShade(HasShade), .HasSlice(HasSlice), .VolDepth(VolDepth),
-    .VolLatency(1), .ClksPerBit(ClkHz / Baud)
+    .MaxDimLog2(MaxDimLog2), .HasShade(HasShade), .HasSlice(HasSlice), .HasLeap(HasLeap),
+    .HasBilinear(HasBilinear), .VolDepth(VolDepth), .VolLatency(1), .VolSinglePort(1'b1),
+    .ClksPerBit(ClkHz / Baud)
   ) u_system (
     .clk_i(clk), .rst_ni(rst_n), .uart_rx_i(RX), .uart_tx_o(TX),
     .irq_o(irq), .rx_busy_o(rx_busy), .tx_busy_o(tx_busy)

@@ -29,12 +29,13 @@ const uint32_t* words_of(const T& v) {
 
 struct RaycastRun {
   tvr::BasePlaneImage bp;
-  uint64_t frame_cycles = 0, scan_cycles = 0;
+  uint64_t frame_cycles = 0, scan_cycles = 0, scan_requests = 0;   // scan: memory reads
   uint64_t samples = 0, leaps = 0, leap_steps = 0, bundles = 0, early_term = 0;
   bool timed_out = false;
 };
 
-// Runs scan + one frame on `dut` (a Vtvr_raycaster with Lanes = lanes, MemAddrW = 24).
+// Runs scan + one frame on `dut` (a Vtvr_raycaster with Lanes = lanes, MemAddrW = 24; a
+// HasLeap = 0 build answers the scan at once, without a memory read).
 // max_latency 0: every response comes one cycle after its request; stall: probability a
 // bank or the pixel sink is not ready in a cycle.
 template <typename Dut>
@@ -93,6 +94,7 @@ RaycastRun run_raycaster(Dut& dut, const tvr::FrameConfig& cfg, const tvr::Volum
     if (now - t0 > limit) { run.timed_out = true; return run; }
   }
   run.scan_cycles = now - t0;
+  run.scan_requests = mem.requests;
   dut.start_i = 1;
   t0 = now;
   std::bernoulli_distribution sink(1.0 - stall);

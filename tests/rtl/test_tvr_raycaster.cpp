@@ -1,6 +1,7 @@
 // Bench of tvr_raycaster (rtl/tvr_raycaster.sv): whole base-plane images against the
 // reference's render_base_plane(), every mode, leaping on and off, P = 1 and 4, under zero and
-// long random memory latency with random back-pressure. Twin: tvr::render_frame (ref/).
+// long random memory latency with random back-pressure; also the builds without space leaping
+// (HasLeap = 0), whatever MODE.leap says. Twin: tvr::render_frame (ref/).
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -8,8 +9,10 @@
 #include <string>
 
 #include "Vtvr_raycaster_p1.h"
+#include "Vtvr_raycaster_p1_nl.h"
 #include "Vtvr_raycaster_p4.h"
 #include "Vtvr_raycaster_p4_d5.h"
+#include "Vtvr_raycaster_p4_nl.h"
 #include "raycast_bench.h"
 #include "tvr/renderer.h"
 #include "tvr/tf.h"
@@ -69,8 +72,11 @@ std::string compare(const tvr::BasePlaneImage& rtl, const tvr::BasePlaneImage& r
   return "";
 }
 
+// has_leap = false: a HasLeap = 0 build, which walks every step whatever MODE.leap says, makes
+// no LEAP beat and answers the brick scan at once without reading memory.
 template <typename Dut>
-void check_volume(const tvr::Volume& vol, const Case& c, int lanes, int max_latency, double stall, uint32_t seed) {
+void check_volume(const tvr::Volume& vol, const Case& c, int lanes, int max_latency, double stall, uint32_t seed,
+                  bool has_leap = true) {
   const tvr::FrameConfig cfg = make_config(vol, c, uint32_t(lanes));
   tvr::FrameStats stats;
   const tvr::BasePlaneImage ref = tvr::render_base_plane(cfg, vol, 1, stats);
@@ -78,26 +84,34 @@ void check_volume(const tvr::Volume& vol, const Case& c, int lanes, int max_late
   const auto run = tvr_bench::run_raycaster(*dut, cfg, vol, lanes, max_latency, stall, seed);
   INFO(vol.name << " az " << c.azimuth << " el " << c.elevation << " " << mode_name(c.mode) << " leap "
                  << c.leap << " P " << lanes << " latency " << max_latency << " stall " << stall << " k_axis "
-                 << cfg.k_axis << " k_dir " << cfg.k_dir << " bp " << cfg.bp_w << "x" << cfg.bp_h);
+                 << cfg.k_axis << " k_dir " << cfg.k_dir << " bp " << cfg.bp_w << "x" << cfg.bp_h
+                 << " HasLeap " << has_leap);
   REQUIRE_FALSE(run.timed_out);
   CHECK(compare(run.bp, ref) == "");
+  tvr::FrameStats stats0 = stats;   // the reference's counts without leaping
   if (c.leap) {  // leaping changes no pixel: also the reference image without leaping
     tvr::FrameConfig no_leap = cfg;
     no_leap.leap = false;
-    tvr::FrameStats stats0;
+    stats0 = tvr::FrameStats();
     CHECK(compare(run.bp, tvr::render_base_plane(no_leap, vol, 1, stats0)) == "");
   }
   CHECK(run.bundles == stats.bundles);
   // Without leaping and without done lanes the samples are data-independent: the same count.
   // (firsthit / composite: the RTL skips done lanes and stops on feedback some cycles old.)
   const bool stops = c.mode == tvr::Mode::FirstHit || c.mode == tvr::Mode::Composite;
-  if (!c.leap && !stops) CHECK(run.samples == stats.samples);
+  if ((!c.leap || !has_leap) && !stops) CHECK(run.samples == stats0.samples);
+  if (!has_leap) {
+    CHECK(run.leaps == 0);
+    CHECK(run.leap_steps == 0);
+    CHECK(run.scan_requests == 0);
+    CHECK(run.scan_cycles <= 2);
+  }
   dut->final();
 }
 
 template <typename Dut>
-void check(const Case& c, int lanes, int max_latency, double stall, uint32_t seed) {
-  check_volume<Dut>(tvr::make_phantom(c.phantom), c, lanes, max_latency, stall, seed);
+void check(const Case& c, int lanes, int max_latency, double stall, uint32_t seed, bool has_leap = true) {
+  check_volume<Dut>(tvr::make_phantom(c.phantom), c, lanes, max_latency, stall, seed, has_leap);
 }
 
 // A volume with one dim of 256 (32 bricks, register dim-1 = 255) and 8 along the others:
@@ -182,4 +196,47 @@ TEST_CASE("raycaster: a core built for 32^3 (MaxDimLog2 5) matches the reference
   for (auto m : kModes)
     for (auto& v : kViews) check<Vtvr_raycaster_p4_d5>({"sphere:32", v[0], v[1], m, true}, 4, 4, 0.1, seed++);
   check<Vtvr_raycaster_p4_d5>({"shepp-logan:24", 35, 20, tvr::Mode::Composite, false}, 4, 0, 0.0, seed++);
+}
+
+TEST_CASE("raycaster without leaping (HasLeap 0): every mode and view matches the reference at P 4, MODE.leap set or not", "[rtl][image]") {
+  for (auto m : kModes)
+    for (bool leap : {true, false})
+      for (auto& v : kViews) check<Vtvr_raycaster_p4_nl>({"sphere:24", v[0], v[1], m, leap}, 4, 0, 0.0, 300, false);
+}
+
+TEST_CASE("raycaster without leaping (HasLeap 0): a 32^3 build at P 1 matches the reference in every mode", "[rtl][image]") {
+  uint32_t seed = 320;
+  for (auto m : kModes)
+    for (bool leap : {true, false}) {
+      for (auto& v : {kViews[1], kViews[2], kViews[4]})
+        check<Vtvr_raycaster_p1_nl>({"sphere:20", v[0], v[1], m, leap}, 1, 0, 0.0, seed++, false);
+      // a dim of 32 reaches both ends of the 32-entry tables
+      check<Vtvr_raycaster_p1_nl>({"sphere:32", 80, 10, m, leap}, 1, 2, 0.1, seed++, false);
+    }
+}
+
+TEST_CASE("raycaster without leaping (HasLeap 0): long random latency and back-pressure change no pixel", "[rtl][image]") {
+  uint32_t seed = 340;
+  for (auto m : kModes) {
+    check<Vtvr_raycaster_p4_nl>({"shepp-logan:24", 35, 20, m, true}, 4, 30, 0.3, seed++, false);
+    check<Vtvr_raycaster_p1_nl>({"torus:20", -120, -30, m, false}, 1, 30, 0.3, seed++, false);
+  }
+}
+
+TEST_CASE("raycaster without leaping (HasLeap 0): a dim of 256 matches the reference along and across it", "[rtl][image]") {
+  const double views[3][2][2] = {{{90, 0}, {30, 60}}, {{0, -90}, {-40, 25}}, {{180, 0}, {60, -30}}};
+  uint32_t seed = 360;
+  for (int axis = 0; axis < 3; ++axis) {
+    const tvr::Volume vol = long_volume(axis);
+    for (auto m : kModes)
+      for (auto& v : views[axis])
+        check_volume<Vtvr_raycaster_p4_nl>(vol, {"long", v[0], v[1], m, seed % 2 == 0}, 4, 0, 0.0, seed++, false);
+  }
+}
+
+TEST_CASE("raycaster without leaping (HasLeap 0): larger phantoms and many views", "[rtl][image][slow]") {
+  uint32_t seed = 400;
+  for (const char* ph : {"shepp-logan:48", "torus:40"})
+    for (auto m : kModes)
+      for (auto& v : kViews) check<Vtvr_raycaster_p4_nl>({ph, v[0], v[1], m, seed % 2 == 0}, 4, 12, 0.2, seed++, false);
 }

@@ -5,6 +5,9 @@
 // The model's build: P = 4, MaxBp 64x64, 2048 words per bank, 4 clocks per UART bit.
 // Built with TVR_BOARD_GATE (tvr_gate_tests, tests/rtl/units_gate.cmake) it holds only the
 // gate-level check: the RTL and the Yosys netlist of the gate build (scripts/gate_check.sh).
+// Built with TVR_BOARD_ICEBREAKER (tvr_icebreaker_tests, units_board.cmake) it checks the
+// iCEBreaker build of tvr_board_core (P = 1, MaxBp 32, dims <= 32, no shading, slices,
+// leaping or bilinear warp, the volume in a single-port RAM) on the real CT, downsampled.
 #include <catch2/catch.hpp>
 
 #include <deque>
@@ -18,6 +21,9 @@
 #else
 #include "Vboard_core.h"
 #endif
+#ifdef TVR_BOARD_ICEBREAKER
+#include "tvr/cli_options.h"
+#endif
 #include "tvr/addr_unit.h"
 #include "tvr/regmap.h"
 #include "tvr/renderer.h"
@@ -30,6 +36,10 @@ namespace {
 constexpr int kClksPerBit = TVR_GATE_CLKS_PER_BIT;  // units_gate.cmake
 constexpr uint32_t kLanes = TVR_GATE_LANES;
 constexpr uint32_t kWordsPerBank = TVR_GATE_VOL_DEPTH;
+#elif defined(TVR_BOARD_ICEBREAKER)
+constexpr int kClksPerBit = TVR_ICE_CLKS_PER_BIT;  // units_board.cmake
+constexpr uint32_t kLanes = 1;
+constexpr uint32_t kWordsPerBank = TVR_ICE_VOL_DEPTH;
 #else
 constexpr int kClksPerBit = 4;  // units_board.cmake: -GClksPerBit=4
 constexpr uint32_t kLanes = 4;
@@ -205,6 +215,7 @@ void require_same(const tvr::Image& rtl, const tvr::Image& ref) {
   }
 }
 
+#ifndef TVR_BOARD_ICEBREAKER
 tvr::FrameConfig render_config(const tvr::Volume& vol, tvr::Mode mode, bool shade) {
   tvr::View view;
   tvr::view_from_angles(30, 20, view);
@@ -215,6 +226,7 @@ tvr::FrameConfig render_config(const tvr::Volume& vol, tvr::Mode mode, bool shad
   opt.shade = shade;
   return tvr::make_frame_config(vol, view, opt);
 }
+#endif
 
 #ifndef TVR_BOARD_GATE
 TEST_CASE("uart_bridge: ping, ID register and an unknown command", "[rtl]") {
@@ -238,6 +250,7 @@ struct Case {
   tvr::FrameConfig cfg;
 };
 
+#ifndef TVR_BOARD_ICEBREAKER
 std::vector<Case> bridge_cases(const tvr::Volume& vol) {
   std::vector<Case> cases = {
       {"firsthit, Phong", render_config(vol, tvr::Mode::FirstHit, true)},
@@ -250,10 +263,11 @@ std::vector<Case> bridge_cases(const tvr::Volume& vol) {
   cases.push_back({"oblique slice, trilinear", tvr::make_slice_config(vol, so, kLanes)});
   return cases;
 }
+#endif
 
 }  // namespace
 
-#ifndef TVR_BOARD_GATE
+#if !defined(TVR_BOARD_GATE) && !defined(TVR_BOARD_ICEBREAKER)
 TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference", "[rtl]") {
   const tvr::Volume vol = tvr::make_phantom("sphere:16");
   UartBoard<Vboard_core> b;
@@ -266,7 +280,7 @@ TEST_CASE("uart_bridge: frames loaded and read over the UART equal the reference
   }
 }
 
-#else
+#elif defined(TVR_BOARD_GATE)
 namespace {
 
 // A 16 x 16 viewport: the pixel read-back over the UART is most of a frame's cycles.
@@ -323,5 +337,67 @@ TEST_CASE("gate: the netlist renders shepp-logan like the RTL and the reference"
   check_gate_frames(vol, {{"firsthit, Phong, gradient normals",
                            gate_config(vol, tvr::Mode::FirstHit, true, tvr::NormalMethod::Gradient)},
                           {"average", gate_config(vol, tvr::Mode::Average, false)}});
+}
+#endif
+
+#ifdef TVR_BOARD_ICEBREAKER
+namespace {
+
+// A frame of the engine CT downsampled by 12 (22 x 22 x 10: fits dims <= 32 and the 32 x 32
+// base plane), as `tvr render` would make it for the iCEBreaker's core.
+struct IceFrame {
+  tvr::Volume vol;
+  tvr::FrameConfig cfg;
+};
+
+IceFrame engine_frame(std::vector<std::string> mode, bool leap) {
+  std::vector<std::string> args = {"render", std::string(TVR_DATA_DIR) + "/engine.256x256x110", "--downsample", "12",
+                                   "--viewport", "24x24", "--azimuth", "40", "--elevation", "25", "--warp", "nearest",
+                                   "--lanes", "1", "--out", "unused.png"};
+  if (!leap) args.push_back("--no-leap");
+  args.insert(args.end(), mode.begin(), mode.end());
+  const tvr::CliOptions o = tvr::CliParser("tvr-sim").parse(args);
+  IceFrame f{tvr::load_source(o), {}};
+  f.cfg = tvr::make_config(o, f.vol);
+  return f;
+}
+
+constexpr uint32_t kIceMaxBp = 32, kIceMaxDim = 32, kIceFeatures = 0;
+
+}  // namespace
+
+TEST_CASE("icebreaker: the engine CT / 12 over the UART equals the reference in every projection", "[rtl][image]") {
+  UartBoard<Vboard_core> b;
+  CHECK(read_reg(b, tvr::reg::kFeatures) == kIceFeatures);
+  const std::vector<std::vector<std::string>> modes = {
+      {"--mode", "firsthit", "--threshold", "80"}, {"--mode", "average"}, {"--mode", "mip"},
+      {"--mode", "minip"}, {"--mode", "composite", "--tf", "ct-bone"}};
+  for (const auto& m : modes) {
+    INFO(m[1]);
+    const IceFrame f = engine_frame(m, false);
+    REQUIRE(tvr::config_error_code(f.cfg, kIceMaxBp, kIceMaxBp, kIceMaxDim, kIceFeatures) == 0);
+    const tvr::Image ref = tvr::render_frame(f.cfg, f.vol, 1).image;
+    require_same(run_frame_over_uart(b, f.cfg, f.vol, true), ref);
+    // The frame shows the engine (MinIP: only rays that stay inside the metal are lit).
+    size_t lit = 0;
+    for (uint32_t px : ref.rgba) lit += (px & 0xFFFFFFu) != 0;
+    CHECK(lit > ref.rgba.size() / (m[1] == "minip" ? 100 : 10));
+  }
+}
+
+TEST_CASE("icebreaker: a leaping frame ends at once with error 8 over the UART", "[rtl]") {
+  UartBoard<Vboard_core> b;
+  const IceFrame f = engine_frame({"--mode", "mip"}, true);
+  REQUIRE(tvr::config_error_code(f.cfg, kIceMaxBp, kIceMaxBp, kIceMaxDim, kIceFeatures) == tvr::reg::kErrFeature);
+  const auto writes = tvr::register_writes(f.cfg);
+  for (const auto& w : writes) write_reg(b, w.addr, w.data);
+  write_reg(b, tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+  const auto acks = b.receive(writes.size() + 1, (writes.size() * 8 + 30) * kByteCycles);
+  REQUIRE(acks.size() == writes.size() + 1);
+  const uint32_t status = read_reg(b, tvr::reg::kStatus);
+  CHECK((status & tvr::reg::kStatusDone) != 0);
+  CHECK((status & tvr::reg::kStatusError) != 0);
+  CHECK(tvr::reg::status_error_code(status) == tvr::reg::kErrFeature);
+  CHECK(read_reg(b, tvr::reg::kCntPixels) == 0);
 }
 #endif

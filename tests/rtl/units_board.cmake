@@ -52,6 +52,28 @@ if(_board_sim AND TARGET tvr_ref)
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
     VERILATOR_ARGS -Wall -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+  # The iCEBreaker build of the board (rtl/board/tvr_board_icebreaker.sv's parameters, the
+  # UART at 4 clocks per bit): tvr_icebreaker_tests, test_uart_bridge.cpp with
+  # TVR_BOARD_ICEBREAKER, renders the real CT downsampled to fit.
+  set(TVR_ICE_VOL_DEPTH 32768)
+  set(TVR_ICE_CLKS_PER_BIT 4)
+  add_executable(tvr_icebreaker_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
+                 ${CMAKE_CURRENT_LIST_DIR}/test_uart_bridge.cpp)
+  target_include_directories(tvr_icebreaker_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+  target_compile_definitions(tvr_icebreaker_tests PRIVATE TVR_BOARD_ICEBREAKER=1
+    TVR_ICE_VOL_DEPTH=${TVR_ICE_VOL_DEPTH} TVR_ICE_CLKS_PER_BIT=${TVR_ICE_CLKS_PER_BIT}
+    TVR_DATA_DIR="${TVR_DATA_DIR}")
+  target_link_libraries(tvr_icebreaker_tests PRIVATE tvr_ref Catch2::Catch2 tvr_warnings)
+  target_compile_options(tvr_icebreaker_tests PRIVATE -Wno-unused-parameter)
+  verilate(tvr_icebreaker_tests PREFIX Vboard_core TOP_MODULE tvr_board_core
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
+    VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=16 -GMaxBpW=32 -GMaxBpH=32 -GMaxDimLog2=5
+                   -GMaxOutstanding=4 -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
+                   -GVolDepth=${TVR_ICE_VOL_DEPTH} -GVolSinglePort=1'b1
+                   -GClksPerBit=${TVR_ICE_CLKS_PER_BIT}
+    OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+  catch_discover_tests(tvr_icebreaker_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 900 LABELS rtl)
+
   # The gate-level check (scripts/gate_check.sh, ctest gate/board): its own build and bench.
   include(${CMAKE_CURRENT_LIST_DIR}/units_gate.cmake)
 endif()

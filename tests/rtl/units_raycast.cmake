@@ -32,6 +32,16 @@ verilate(tvr_raycast_tests PREFIX Vtvr_raycaster_p4_d5 TOP_MODULE tvr_raycaster
   VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GLanes=4 -GMemAddrW=24 -GMaxOutstanding=16
                  -GMaxDimLog2=5
   SOURCES ${TVR_RAYCAST_RTL})
+# Without space leaping (HasLeap = 0: no brick scan, no brick map), as the iCE40 build: P = 1 for
+# 32^3 volumes, and P = 4 for dims up to 256.
+verilate(tvr_raycast_tests PREFIX Vtvr_raycaster_p1_nl TOP_MODULE tvr_raycaster
+  VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GLanes=1 -GHasLeap=0 -GMemAddrW=24 -GMaxOutstanding=4
+                 -GMaxDimLog2=5
+  SOURCES ${TVR_RAYCAST_RTL})
+verilate(tvr_raycast_tests PREFIX Vtvr_raycaster_p4_nl TOP_MODULE tvr_raycaster
+  VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GLanes=4 -GHasLeap=0 -GMemAddrW=24 -GMaxOutstanding=16
+                 -GMaxDimLog2=8
+  SOURCES ${TVR_RAYCAST_RTL})
 # Units on their own.
 verilate(tvr_raycast_tests PREFIX Vtvr_template_gen TOP_MODULE tvr_template_gen
   VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT}

@@ -25,6 +25,10 @@ if(warp IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_warp TOP_MODULE tvr_warp
   VERILATOR_ARGS -Wall ${TVR_BACKEND_VLT} -GMaxBpW=64 -GMaxBpH=64
   SOURCES ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
+# The nearest-only warp of the small boards (HasBilinear = 0).
+verilate(tvr_backend_tests PREFIX Vtvr_warp_nearest TOP_MODULE tvr_warp
+  VERILATOR_ARGS -Wall ${TVR_BACKEND_VLT} -GMaxBpW=32 -GMaxBpH=32 -GHasBilinear=0
+  SOURCES ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
 endif()
 if(slice IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_slice TOP_MODULE tvr_slice
