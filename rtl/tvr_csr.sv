@@ -213,7 +213,9 @@ module tvr_csr #(
     end else if (cfg_we) begin
       for (int unsigned i = 0; i < NumSlots; i++) begin
         for (int unsigned b = 0; b < 4; b++) begin
-          if (shadowed(i[5:0]) && wr_idx == i[5:0] && wstrb_q[b])
+          if (!shadowed(i[5:0]))  // no register in this slot: a constant 0, no flip-flop
+            regs_q[i*32 + b*8 +: 8] <= 8'd0;
+          else if (wr_idx == i[5:0] && wstrb_q[b])
             regs_q[i*32 + b*8 +: 8] <= 8'((wdata_q & stored_mask(i[5:0])) >> (b*8));
         end
       end
@@ -261,8 +263,9 @@ module tvr_csr #(
     if (!rst_ni) begin
       written_q <= '0;
     end else if (shadow_we) begin
+      // A slot that is not a shadowed register gets a constant 0 (no flip-flop left).
       for (int unsigned i = 0; i < NumSlots; i++) begin
-        if (shadowed(i[5:0]) && wr_idx == i[5:0]) written_q[i] <= 1'b1;
+        written_q[i] <= shadowed(i[5:0]) && (written_q[i] || wr_idx == i[5:0]);
       end
     end
   end

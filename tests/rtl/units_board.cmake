@@ -1,6 +1,7 @@
 # Benches of the board-level RTL (rtl/board/): the AXI4 read master against an AXI memory
 # model, and a whole frame loaded, rendered and read back over the modelled UART (tvr_board_core).
-# Included by tests/rtl/CMakeLists.txt. Executable: tvr_board_tests (ctest prefix "rtl/").
+# Included by tests/rtl/CMakeLists.txt. Executables: tvr_board_tests and, for the iCEBreaker
+# build, tvr_icebreaker_tests (ctest prefix "rtl/").
 set(TVR_BOARD_RTL ${CMAKE_SOURCE_DIR}/rtl/board)
 
 add_executable(tvr_board_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
