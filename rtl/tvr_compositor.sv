@@ -18,13 +18,16 @@
 //   frame_done_o pulses the cycle after the frame's last pixel is accepted at bp_*.
 //   MaxDimLog2 sizes the lane state and the pixel pipeline (steps, coordinates, counts);
 //   HasHitPos = 0 (a build without shading) keeps no hit position: hit_a/b/k read 0.
+//   HasComposite = 0 builds no composite operator (no TF copies, colour or opacity state;
+//   tvr_csr refuses the mode with error 8); the other four operators are unchanged.
 //   Mirrors tvr::Compositor in ref/.
 module tvr_compositor #(
   parameter int unsigned Lanes   = 4,
   parameter int unsigned BundleW = 19,
   parameter int unsigned DivStageBits = 4,  // divider iterations per stage (tvr_div_pipe)
   parameter int unsigned MaxDimLog2   = 8,  // volume dims up to 2^MaxDimLog2: sizes the lane state
-  parameter bit          HasHitPos    = 1'b1 // 0: hit_a/b/k are not kept and read 0 (no shading)
+  parameter bit          HasHitPos    = 1'b1, // 0: hit_a/b/k are not kept and read 0 (no shading)
+  parameter bit          HasComposite = 1'b1  // 0: no composite operator (MODE composite: error 8)
 ) (
   input  logic                 clk_i,
   input  logic                 rst_ni,
@@ -106,16 +109,22 @@ module tvr_compositor #(
   // Registered read with enable in_fire: the entry stays with its beat while the stage holds.
   logic tf_we;
   assign tf_we = lut_wr_i.we && lut_wr_i.sel == tvr_pkg::LutTf && lut_wr_i.idx[9:8] == 2'd0;
-  for (genvar l = 0; l < Lanes; l++) begin : g_tf
-    logic [31:0] tf_q [256];
-    logic [31:0] tf_rd_q;
-    always_ff @(posedge clk_i) begin
-      if (tf_we) tf_q[lut_wr_i.idx[7:0]] <= lut_wr_i.data;
+  if (HasComposite) begin : g_tf_copies
+    for (genvar l = 0; l < Lanes; l++) begin : g_tf
+      logic [31:0] tf_q [256];
+      logic [31:0] tf_rd_q;
+      always_ff @(posedge clk_i) begin
+        if (tf_we) tf_q[lut_wr_i.idx[7:0]] <= lut_wr_i.data;
+      end
+      always_ff @(posedge clk_i) begin
+        if (in_fire) tf_rd_q <= tf_q[in_voxels_i[l*8 +: 8]];
+      end
+      assign tf_e[l*32 +: 32] = tf_rd_q;
     end
-    always_ff @(posedge clk_i) begin
-      if (in_fire) tf_rd_q <= tf_q[in_voxels_i[l*8 +: 8]];
-    end
-    assign tf_e[l*32 +: 32] = tf_rd_q;
+  end else begin : g_no_tf
+    assign tf_e = '0;
+    logic unused_tf_we;
+    assign unused_tf_we = tf_we;
   end
 
   // ---------------------------------------------------------------- lane update
@@ -172,7 +181,7 @@ module tvr_compositor #(
     logic        pend_d, pend_q;
     logic [16:0] pend_w_q;
     logic [23:0] pend_rgb_q;
-    assign pend_d = s0_fire && is_sample && s0_mask_q[l] && !c_done &&
+    assign pend_d = HasComposite && s0_fire && is_sample && s0_mask_q[l] && !c_done &&
                     cfg_i.mode == tvr_pkg::ModeComposite;
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) pend_q <= 1'b0;
@@ -222,7 +231,7 @@ module tvr_compositor #(
               set_pos = 1'b1;
             end
           end
-          tvr_pkg::ModeComposite: begin
+          tvr_pkg::ModeComposite: if (HasComposite) begin
             set_pos  = (alpha != 8'd0) && !c_hit;
             n_acc_a = acc_a_next;
             if (acc_a_next >= cfg_i.opacity_limit) n_done = 1'b1;
@@ -243,6 +252,7 @@ module tvr_compositor #(
       if (s0_fire && is_end)
         {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k} = LaneReset;
       if (!HasHitPos) {n_hit_a, n_hit_b, n_hit_k} = '0;   // constant: no flip-flops
+      if (!HasComposite) {n_acc_a, n_acc_r, n_acc_g, n_acc_b} = '0;
     end
     assign lane_d[l*LaneW +: LaneW] = {n_done, n_seen, n_hit, n_value, n_max, n_min, n_sum, n_count, n_acc_a, n_acc_r, n_acc_g, n_acc_b, n_depth, n_hit_a, n_hit_b, n_hit_k};
     assign fb_done_o[l]       = c_done;
@@ -393,7 +403,7 @@ module tvr_compositor #(
   logic [SumW+7:0] f2_num_q;
   logic [CntW-1:0] f2_den_q;
   logic [31:0]     f1_rgba;
-  assign f1_rgba = (cfg_i.mode == tvr_pkg::ModeComposite) ?
+  assign f1_rgba = (HasComposite && cfg_i.mode == tvr_pkg::ModeComposite) ?
                    {round8(f1_y_a), round8(f1_y_b), round8(f1_y_g), round8(f1_y_r)} :
                    {8'd255, f1_gray, f1_gray, f1_gray};
   always_ff @(posedge clk_i or negedge rst_ni) begin

@@ -14,10 +14,12 @@
 //   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
 //   - Counters clear at START and count while frame_i is high.
 //   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1, 31:28 MaxDimLog2.
-//   FEATURES: 0 HasShade, 1 HasSlice, 2 HasLeap, 3 HasBilinear. The registers of a part the
-//   build leaves out take writes and read 0; a frame that needs the part fails with error 8,
-//   and their checks are skipped. Without HasLeap, CNT_LEAPS / CNT_LEAP_STEPS read 0 and
-//   BRICKS_VALID stays 0 (tvr_top ends a CTRL.SCAN with error 8).
+//   FEATURES: 0 HasShade, 1 HasSlice, 2 HasLeap, 3 HasBilinear, 4 HasEventCounters,
+//   5 HasComposite. The registers of a part the build leaves out take writes and read 0; a
+//   frame that needs the part fails with error 8, and their checks are skipped. Without
+//   HasLeap, CNT_LEAPS / CNT_LEAP_STEPS read 0 and BRICKS_VALID stays 0 (tvr_top ends a
+//   CTRL.SCAN with error 8). Without HasEventCounters only CNT_CYCLES and CNT_PIXELS count;
+//   the other counters read 0.
 module tvr_csr #(
   parameter int unsigned Lanes     = 4,
   parameter int unsigned BrickLog2 = 3,
@@ -27,7 +29,9 @@ module tvr_csr #(
   parameter bit          HasShade   = 1'b1,  // tvr_shade is built (else MODE.shade: error 8)
   parameter bit          HasSlice   = 1'b1,  // tvr_slice is built (else OP = slice: error 8)
   parameter bit          HasLeap    = 1'b1,  // space leaping is built (else render + MODE.leap: error 8)
-  parameter bit          HasBilinear = 1'b1  // the bilinear warp is built (else render + MODE.bilinear: error 8)
+  parameter bit          HasBilinear = 1'b1, // the bilinear warp is built (else render + MODE.bilinear: error 8)
+  parameter bit          HasEventCounters = 1'b1, // the event counters are built (else they read 0)
+  parameter bit          HasComposite = 1'b1 // the composite operator is built (else render + MODE composite: error 8)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -236,7 +240,7 @@ module tvr_csr #(
         if (wstrb_q[2]) lut_addr_sel_q      <= wdata_q[17:16];
       end
     end else if (lut_wr_o.we) begin
-      lut_addr_idx_q <= lut_wr_o.idx + 10'd1;
+      lut_addr_idx_q <= lut_addr_idx_q + 10'd1;
     end
   end
 
@@ -435,25 +439,18 @@ module tvr_csr #(
   end
 
   // ---------------------------------------------------------------- LUT write port
+  // One cycle after an accepted LUT_DATA write: wdata_q and LUT_ADDR still hold that write
+  // (the W channel reloads wdata_q at the earliest at the end of this cycle, and LUT_ADDR
+  // advances at its end), so the port needs no registers of its own.
   logic lut_we_q;
-  logic [31:0] lut_data_q;
-  logic [1:0] lut_sel_q;
-  logic [9:0] lut_idx_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) lut_we_q <= 1'b0;
     else lut_we_q <= wr_fire && wr_lut_data && !busy_i;
   end
-  always_ff @(posedge clk_i) begin
-    if (wr_fire && wr_lut_data) begin
-      lut_data_q <= wdata_q;
-      lut_sel_q  <= lut_addr_sel_q;
-      lut_idx_q  <= lut_addr_idx_q;
-    end
-  end
   assign lut_wr_o.we   = lut_we_q;
-  assign lut_wr_o.sel  = lut_sel_q;
-  assign lut_wr_o.idx  = lut_idx_q;
-  assign lut_wr_o.data = lut_data_q;
+  assign lut_wr_o.sel  = lut_addr_sel_q;
+  assign lut_wr_o.idx  = lut_addr_idx_q;
+  assign lut_wr_o.data = wdata_q;
 
   // ---------------------------------------------------------------- control and status
   logic ctrl_fire;
@@ -579,7 +576,8 @@ module tvr_csr #(
   // MODE.leap and MODE.bilinear matter to a render only.
   logic bad_feature, bad_shade_regs;
   assign bad_feature    = (!HasSlice && cfg_o.op_slice) || (!HasShade && cfg_o.shade) ||
-                          (!cfg_o.op_slice && ((!HasLeap && r_mode[4]) || (!HasBilinear && r_mode[7])));
+                          (!cfg_o.op_slice && ((!HasLeap && r_mode[4]) || (!HasBilinear && r_mode[7]) ||
+                                               (!HasComposite && cfg_o.mode == tvr_pkg::ModeComposite)));
   assign bad_shade_regs = HasShade && (out_q14(cfg_o.smooth_thr) || bad_vectors || bad_k);
 
   // The order of FrameConfig::validate(): the first failing check names the error.
@@ -600,9 +598,10 @@ module tvr_csr #(
   end
 
   // ---------------------------------------------------------------- counters
-  // Counter i at 0x100 + 4i; CNT_LEAPS (2) and CNT_LEAP_STEPS (3) exist only with HasLeap.
+  // Counter i at 0x100 + 4i; CNT_LEAPS (2) and CNT_LEAP_STEPS (3) exist only with HasLeap,
+  // all but CNT_CYCLES (0) and CNT_PIXELS (9) only with HasEventCounters.
   function automatic logic cnt_built(input int unsigned i);
-    cnt_built = HasLeap || (i != 2 && i != 3);
+    cnt_built = (HasLeap || (i != 2 && i != 3)) && (HasEventCounters || i == 0 || i == 9);
   endfunction
   logic [NumCnt*32-1:0] cnt_q;
   logic [NumCnt*32-1:0] cnt_inc;
@@ -667,7 +666,7 @@ module tvr_csr #(
     end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegParams) begin
       rd_value = {4'(MaxDimLog2), 10'(MaxBpH - 1), 10'(MaxBpW - 1), 4'(BrickLog2), 4'(Lanes)};
     end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegFeatures) begin
-      rd_value = {28'd0, HasBilinear, HasLeap, HasSlice, HasShade};
+      rd_value = {26'd0, HasComposite, HasEventCounters, HasBilinear, HasLeap, HasSlice, HasShade};
     end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegCtrl) begin
       rd_value = 32'd0;
     end else if (rd_page1 && (rd_idx < 6'd9 || (rd_idx == 6'd9 && rd_aligned))) begin
@@ -700,9 +699,14 @@ module tvr_csr #(
     end
   end
 
-  // Without HasLeap the leap events are not counted.
-  if (!HasLeap) begin : g_no_leap_events
+  // Events that no built counter counts.
+  if (!HasLeap || !HasEventCounters) begin : g_no_leap_events
     logic unused_leap_events;
     assign unused_leap_events = ^{evt_leap_i, evt_leap_steps_i};
+  end
+  if (!HasEventCounters) begin : g_no_events
+    logic unused_events;
+    assign unused_events = ^{evt_samples_i, evt_early_term_i, evt_bundle_i, evt_stall_req_i,
+                             evt_stall_rsp_i, evt_stall_out_i};
   end
 endmodule

@@ -5,7 +5,9 @@
 //   prefix-count build (about Nk + 257 cycles), then the bundles; done_o follows the last
 //   pixel. Scan and frame never overlap. HasLeap = 0 builds no brick scan and no brick map
 //   (the traverser walks every step, as MODE.leap = 0): scan_i is answered by scan_done_o in the
-//   next cycle, nothing is read. Mirrors the base-plane part of tvr::render_frame.
+//   next cycle, nothing is read. The compositor's divider does 8 iterations per stage when
+//   dims <= 32 (its 7-bit subtractions are short), else 4. Mirrors the base-plane part of
+//   tvr::render_frame.
 module tvr_raycaster #(
   parameter int unsigned Lanes          = 4,
   parameter bit          HasLeap        = 1'b1,  // 0: no space leaping, no brick scan
@@ -13,7 +15,8 @@ module tvr_raycaster #(
   parameter int unsigned MemAddrW       = 24,
   parameter int unsigned MaxOutstanding = 16,
   parameter int unsigned MaxDimLog2     = 8,
-  parameter bit          HasShade       = 1'b1   // 0: no hit positions (tvr_shade is their only reader)
+  parameter bit          HasShade       = 1'b1,  // 0: no hit positions (tvr_shade is their only reader)
+  parameter bit          HasComposite   = 1'b1   // 0: no composite operator in the compositor
 ) (
   input  logic clk_i,
   input  logic rst_ni,
@@ -260,7 +263,8 @@ module tvr_raycaster #(
 
   // ---------------------------------------------------------------- compositor
   tvr_compositor #(
-    .Lanes(Lanes), .BundleW(BundleW), .MaxDimLog2(MaxDimLog2), .HasHitPos(HasShade)
+    .Lanes(Lanes), .BundleW(BundleW), .MaxDimLog2(MaxDimLog2), .HasHitPos(HasShade),
+    .HasComposite(HasComposite), .DivStageBits(MaxDimLog2 <= 5 ? 8 : 4)
   ) u_compositor (
     .clk_i, .rst_ni, .cfg_i, .lut_wr_i,
     .frame_start_i (start_i),

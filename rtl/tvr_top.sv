@@ -9,8 +9,11 @@
 //   rebuilds the brick map (BUSY, no DONE). Memory clients by priority: shade, raycaster, slice.
 //   HasShade / HasSlice = 0 leave tvr_shade (base-plane pixels go straight to the warp) or
 //   tvr_slice out of the build; HasLeap = 0 leaves space leaping (brick map, brick scan) out
-//   of tvr_raycaster, HasBilinear = 0 the bilinear filter out of tvr_warp. A frame that needs
-//   a left-out part fails with error 8 (FEATURES says which parts are built). Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
+//   of tvr_raycaster, HasBilinear = 0 the bilinear filter out of tvr_warp, HasComposite = 0
+//   the composite operator out of the compositor. A frame that needs a left-out part fails
+//   with error 8 (FEATURES says which parts are built). HasEventCounters = 0 keeps only
+//   CNT_CYCLES and CNT_PIXELS. Without slices tvr_warp drives the pixel stream directly; with
+//   them a skid register after the OP mux does. Twin in ref/: tvr::render_frame (ref/include/tvr/renderer.h).
 module tvr_top #(
   parameter int unsigned Lanes          = 4,    // P: 1, 2, 4, 8
   parameter int unsigned BrickLog2      = 3,
@@ -22,7 +25,9 @@ module tvr_top #(
   parameter bit          HasShade       = 1'b1, // normals, smoothing, Phong (tvr_shade)
   parameter bit          HasSlice       = 1'b1, // oblique slices (tvr_slice)
   parameter bit          HasLeap        = 1'b1, // space leaping (tvr_raycaster)
-  parameter bit          HasBilinear    = 1'b1  // bilinear warp (tvr_warp)
+  parameter bit          HasBilinear    = 1'b1, // bilinear warp (tvr_warp)
+  parameter bit          HasEventCounters = 1'b1, // the event counters (tvr_csr)
+  parameter bit          HasComposite   = 1'b1  // the composite operator (tvr_compositor)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -85,7 +90,9 @@ module tvr_top #(
     .HasShade (HasShade),
     .HasSlice (HasSlice),
     .HasLeap  (HasLeap),
-    .HasBilinear(HasBilinear)
+    .HasBilinear(HasBilinear),
+    .HasEventCounters(HasEventCounters),
+    .HasComposite(HasComposite)
   ) u_csr (
     .clk_i,
     .rst_ni,
@@ -260,7 +267,8 @@ module tvr_top #(
     .MaxOutstanding(MaxOutstanding),
     .MaxDimLog2    (MaxDimLog2),
     .HasLeap       (HasLeap),
-    .HasShade      (HasShade)
+    .HasShade      (HasShade),
+    .HasComposite  (HasComposite)
   ) u_raycaster (
     .clk_i,
     .rst_ni,
@@ -389,27 +397,40 @@ module tvr_top #(
   end
 
   // ---------------------------------------------------------------- pixel stream out
-  // The stage of the current OP feeds a skid register in front of the port.
-  logic        out_in_valid, out_in_ready;
-  logic [49:0] out_in_data, out_data;
+  logic        out_in_valid;
+  logic [49:0] out_data;
 
-  assign out_in_valid = cfg.op_slice ? sl_valid : wp_valid;
-  assign out_in_data  = cfg.op_slice ? {sl_eol, sl_sof, sl_data} : {wp_eol, wp_sof, wp_data};
-  assign wp_ready     = out_in_ready && !cfg.op_slice;
-  assign sl_ready     = out_in_ready && cfg.op_slice;
+  if (HasSlice) begin : g_out_skid
+    // The stage of the current OP feeds a skid register in front of the port.
+    logic        out_in_ready;
+    logic [49:0] out_in_data;
+    assign out_in_valid = cfg.op_slice ? sl_valid : wp_valid;
+    assign out_in_data  = cfg.op_slice ? {sl_eol, sl_sof, sl_data} : {wp_eol, wp_sof, wp_data};
+    assign wp_ready     = out_in_ready && !cfg.op_slice;
+    assign sl_ready     = out_in_ready && cfg.op_slice;
 
-  tvr_skid #(
-    .Width(50)
-  ) u_out_skid (
-    .clk_i,
-    .rst_ni,
-    .in_valid_i (out_in_valid),
-    .in_ready_o (out_in_ready),
-    .in_data_i  (out_in_data),
-    .out_valid_o(px_tvalid_o),
-    .out_ready_i(px_tready_i),
-    .out_data_o (out_data)
-  );
+    tvr_skid #(
+      .Width(50)
+    ) u_out_skid (
+      .clk_i,
+      .rst_ni,
+      .in_valid_i (out_in_valid),
+      .in_ready_o (out_in_ready),
+      .in_data_i  (out_in_data),
+      .out_valid_o(px_tvalid_o),
+      .out_ready_i(px_tready_i),
+      .out_data_o (out_data)
+    );
+  end else begin : g_out_direct
+    // Only the warp drives the stream; its last stage holds the pixel while the port waits.
+    assign out_in_valid = 1'b0;
+    assign px_tvalid_o  = wp_valid;
+    assign out_data     = {wp_eol, wp_sof, wp_data};
+    assign wp_ready     = px_tready_i;
+    assign sl_ready     = 1'b0;
+    logic unused_slice_out;
+    assign unused_slice_out = ^{sl_valid, sl_data, sl_sof, sl_eol};
+  end
 
   assign px_tdata_o = out_data[47:0];
   assign px_tuser_o = out_data[48];

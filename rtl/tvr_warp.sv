@@ -93,29 +93,29 @@ module tvr_warp #(
   assign last_y  = (y_next == cfg_i.out_h[10:0]);
 
   // u, v of the current pixel and of the current row's start. One adder per axis: the next
-  // pixel (u + M00, v + M10), at the end of a row the next row's start (ur + M01, vr + M11),
-  // or when loading the frame's first pixel (0 + T0, 0 + T1).
-  logic signed [AccW-1:0] u_q, v_q, ur_q, vr_q, u_base, v_base, u_next, v_next;
+  // pixel (u + M00, v + M10) or, at the end of a row, the next row's start (ur + M01,
+  // vr + M11); the frame's first pixel loads T0, T1 into both (a mux in front of each
+  // register, so that it packs with its flip-flop).
+  logic signed [AccW-1:0] u_q, v_q, ur_q, vr_q, u_base, v_base, u_next, v_next, u_load, v_load;
   logic signed [31:0]     u_inc, v_inc;
-  logic                   from_pixel, from_row;
 
-  assign from_pixel = !coord_load && !last_x_q;
-  assign from_row   = !coord_load && last_x_q;
-  assign u_base = ({AccW{from_pixel}} & u_q) | ({AccW{from_row}} & ur_q);
-  assign v_base = ({AccW{from_pixel}} & v_q) | ({AccW{from_row}} & vr_q);
-  assign u_inc  = coord_load ? cfg_i.warp_t0 : last_x_q ? cfg_i.warp_m01 : cfg_i.warp_m00;
-  assign v_inc  = coord_load ? cfg_i.warp_t1 : last_x_q ? cfg_i.warp_m11 : cfg_i.warp_m10;
+  assign u_base = last_x_q ? ur_q : u_q;
+  assign v_base = last_x_q ? vr_q : v_q;
+  assign u_inc  = last_x_q ? cfg_i.warp_m01 : cfg_i.warp_m00;
+  assign v_inc  = last_x_q ? cfg_i.warp_m11 : cfg_i.warp_m10;
   assign u_next = u_base + AccW'(u_inc);
   assign v_next = v_base + AccW'(v_inc);
+  assign u_load = AccW'($signed(cfg_i.warp_t0));
+  assign v_load = AccW'($signed(cfg_i.warp_t1));
 
   always_ff @(posedge clk_i) begin
     if (coord_load || coord_step) begin
-      u_q <= u_next;
-      v_q <= v_next;
+      u_q <= coord_load ? u_load : u_next;
+      v_q <= coord_load ? v_load : v_next;
     end
     if (coord_load || (coord_step && last_x_q)) begin
-      ur_q <= u_next;
-      vr_q <= v_next;
+      ur_q <= coord_load ? u_load : u_next;
+      vr_q <= coord_load ? v_load : v_next;
     end
   end
 

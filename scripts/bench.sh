@@ -4,7 +4,8 @@
 #   2. RTL: cycles per frame and samples per cycle from simulation (tvr-sim, tvr-sim-p1),
 #      engine and brain, P = 1 and 4, leaping on and off; simulation speed in cycles/s;
 #   3. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
-#      projection, 32x32, nearest warp, no leaping.
+#      projection it has (no compositing), 32x32, nearest warp, no leaping (it has no sample
+#      counter: cycles only).
 # Writes BUILD/bench/software.txt, BUILD/bench/rtl.txt, BUILD/bench/lite.txt and
 # BUILD/bench/cycles.txt (the engine frames' cycles, read by make synth for frames per second:
 # "engine" for the full core, "engine/12" for the reduced one).
@@ -95,16 +96,15 @@ sim_row() {  # dataset file view-array-name mode P leap
 echo
 echo "== RTL, the iCE40 board's core (tvr-sim-lite): engine CT / 12 (22x22x10), 32x32, nearest warp, no leaping =="
 {
-  printf "%-10s %10s %10s  %s\n" mode cycles samples check
-  for m in firsthit average mip minip composite; do
+  printf "%-10s %10s  %s\n" mode cycles check
+  for m in firsthit average mip minip; do
     # shellcheck disable=SC2046
     log=$("$build/tb/tvr-sim-lite" render "$engine" --downsample 12 "${view_engine[@]}" --viewport 32x32 \
             --no-leap --warp nearest $(mode_args "$m") --lanes 1 --out "$tmp/l.png") \
       || { echo "bench: tvr-sim-lite failed:"; echo "$log"; exit 1; } >&2
     cycles=$(awk '$1 == "cycles" {print $2}' <<<"$log")
-    samples=$(awk '$1 == "samples" {print $2}' <<<"$log")
     status=$(grep -q "PASS" <<<"$log" && echo PASS || echo FAIL)
-    printf "%-10s %10s %10s  %s\n" "$m" "$cycles" "$samples" "$status"
+    printf "%-10s %10s  %s\n" "$m" "$cycles" "$status"
     if [ "$m" = firsthit ]; then
       echo "engine/12 mode=firsthit viewport=32x32 P=1 build=lite leap=off cycles=$cycles" >>"$dir/cycles.txt.new"
     fi

@@ -72,7 +72,7 @@ if [ "$want_verilator" = 1 ]; then
   for p in 1 4 8; do vlint "tvr_top-P$p" tvr_top -GLanes=$p; done
   # the reduced core of the iCE40 board
   vlint "tvr_top-lite" tvr_top -GLanes=1 -GMaxDimLog2=5 -GMaxBpW=32 -GMaxBpH=32 -GHasShade=0 -GHasSlice=0 \
-    -GHasLeap=0 -GHasBilinear=0
+    -GHasLeap=0 -GHasBilinear=0 -GHasEventCounters=0 -GHasComposite=0
 fi
 
 # Yosys warnings that are expected: arrays written element by element (line buffers, lane

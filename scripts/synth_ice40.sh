@@ -33,7 +33,7 @@ case "$device" in
 esac
 
 top=tvr_board_icebreaker
-cfg="P=$lanes MaxBp=${maxbp}x$maxbp vol=$((lanes * voldepth)) dims<=$((1 << maxdim)), no shading, slices, leaping, bilinear warp"
+cfg="P=$lanes MaxBp=${maxbp}x$maxbp vol=$((lanes * voldepth)) dims<=$((1 << maxdim)); firsthit, average, MIP, MinIP, nearest warp"
 dir="$SYN_OUT/ice40-$device-p$lanes-bp$maxbp"
 mkdir -p "$dir"
 res="$dir/result.txt"

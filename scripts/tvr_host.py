@@ -29,6 +29,8 @@ REG_CTRL, REG_STATUS, REG_ID, REG_PARAMS = 0x000, 0x004, 0x008, 0x00C
 REG_VOL_DIMS, REG_VOL_SY, REG_VOL_SZ, REG_OUT_SIZE, REG_CNT_CYCLES = 0x014, 0x018, 0x01C, 0x098, 0x100
 REG_OP, REG_MODE, REG_FEATURES = 0x010, 0x04C, 0x0C4
 FEATURE_SHADE, FEATURE_SLICE, FEATURE_LEAP, FEATURE_BILINEAR = 1 << 0, 1 << 1, 1 << 2, 1 << 3
+FEATURE_COMPOSITE = 1 << 5
+MODE_COMPOSITE = 4
 MODE_LEAP, MODE_SHADE, MODE_BILINEAR = 1 << 4, 1 << 5, 1 << 7
 ID_VALUE = 0x54565201
 
@@ -275,6 +277,9 @@ def cmd_frame(board, args):
     if render and mode & MODE_BILINEAR and not features & FEATURE_BILINEAR:
         raise HostError("%s: a bilinear warp, but this board's core has only the nearest warp (FEATURES 0x%x); "
                         "dump the registers with --warp nearest" % (args.regs, features))
+    if render and (mode & 7) == MODE_COMPOSITE and not features & FEATURE_COMPOSITE:
+        raise HostError("%s: a composite frame, but this board's core is built without compositing (FEATURES 0x%x); "
+                        "use firsthit, average, mip or minip" % (args.regs, features))
     if render and mode & MODE_LEAP and not features & FEATURE_LEAP:
         # Leaping changes no pixel, only the number of samples: render without it.
         writes = [(a, d & ~MODE_LEAP if a == REG_MODE else d) for a, d in writes]

@@ -59,7 +59,8 @@ foreach(_p 4 1)
 endforeach()
 
 # The reduced core of the iCE40 board (rtl/board/tvr_board_icebreaker.sv): P = 1, base plane
-# up to 32 x 32, dims up to 32, no shading, slices, leaping or bilinear warp. Its model is the
+# up to 32 x 32, dims up to 32, no shading, slices, leaping, bilinear warp, compositing or
+# event counters. Its model is the
 # library tvr_sim_lite (sim_frame_lite) behind tvr-sim-lite and tests/rtl/units_lite.cmake.
 set(TVR_LITE_MAX_BP 32)
 set(TVR_LITE_MAX_DIM_LOG2 5)
@@ -78,6 +79,7 @@ verilate(tvr_sim_lite
   VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_LITE_MAX_BP}
                  -GMaxBpH=${TVR_LITE_MAX_BP} -GMaxDimLog2=${TVR_LITE_MAX_DIM_LOG2} -GMaxOutstanding=4
                  -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
+                 -GHasEventCounters=0 -GHasComposite=0
                  --x-assign unique --x-initial unique
   OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 add_executable(tvr-sim-lite tvr_sim.cpp)

@@ -105,7 +105,8 @@ uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max
   const bool render = c.op != Op::Slice;
   if ((!render && !(features & reg::kFeatureSlice)) || (c.shade && !has_shade) ||
       (render && c.leap && !(features & reg::kFeatureLeap)) ||
-      (render && c.bilinear && !(features & reg::kFeatureBilinear)))
+      (render && c.bilinear && !(features & reg::kFeatureBilinear)) ||
+      (render && c.mode == Mode::Composite && !(features & reg::kFeatureComposite)))
     return reg::kErrFeature;
   const uint32_t sy = (c.dims[0] + c.lanes - 1) / c.lanes;
   if (c.stride_y != sy || c.stride_z != sy * c.dims[1]) return reg::kErrVolume;

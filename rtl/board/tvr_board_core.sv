@@ -15,6 +15,8 @@ module tvr_board_core #(
   parameter bit          HasSlice       = 1'b1,  // tvr_top's oblique slices
   parameter bit          HasLeap        = 1'b1,  // tvr_top's space leaping
   parameter bit          HasBilinear    = 1'b1,  // tvr_top's bilinear warp
+  parameter bit          HasEventCounters = 1'b1, // tvr_top's event counters
+  parameter bit          HasComposite   = 1'b1,  // tvr_top's composite operator
   parameter int unsigned VolDepth       = 4096,  // volume words per bank (P * VolDepth voxels)
   parameter int unsigned VolLatency     = 1,     // tvr_bram_volume read latency: 1 or 2
   parameter bit          VolSinglePort  = 1'b0,  // tvr_bram_volume as a single-port RAM (P = 1)
@@ -81,7 +83,8 @@ module tvr_board_core #(
   tvr_top #(
     .Lanes(Lanes), .BrickLog2(BrickLog2), .MemAddrW(MemAddrW), .MaxBpW(MaxBpW),
     .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .MaxDimLog2(MaxDimLog2),
-    .HasShade(HasShade), .HasSlice(HasSlice), .HasLeap(HasLeap), .HasBilinear(HasBilinear)
+    .HasShade(HasShade), .HasSlice(HasSlice), .HasLeap(HasLeap), .HasBilinear(HasBilinear),
+    .HasEventCounters(HasEventCounters), .HasComposite(HasComposite)
   ) u_core (
     .clk_i, .rst_ni,
     .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),

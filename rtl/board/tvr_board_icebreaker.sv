@@ -1,9 +1,11 @@
 // tvr_board_icebreaker: iCEBreaker (iCE40 UP5K) top. The 12 MHz oscillator feeds an
 //   SB_PLL40_PAD (24 MHz core clock); the user button and PLL lock release the reset through
 //   tvr_reset_sync; tvr_board_core (UART bridge, on-chip volume, unchanged tvr_top) runs on it.
-//   The core is built without shading, slices, space leaping and the bilinear warp (HasShade /
-//   HasSlice / HasLeap / HasBilinear = 0) to fit the UP5K's logic: all five projections and the
-//   nearest warp remain; a frame that needs a left-out part fails with error 8. The volume
+//   The core is built without shading, slices, space leaping, the bilinear warp, compositing
+//   and the event counters (HasShade / HasSlice / HasLeap / HasBilinear / HasComposite /
+//   HasEventCounters = 0) to fit the UP5K's logic: first hit, average (X-ray), MIP and MinIP
+//   with the nearest warp remain, and CNT_CYCLES / CNT_PIXELS; a frame that needs a left-out
+//   part fails with error 8. The volume
 //   (32^3 voxels, the largest the build's dims allow) is in one SPRAM (single-port: a volume
 //   write holds the core's reads; the two never overlap in use).
 //   UART on the FTDI's second channel at Baud; LEDs: red = frame done (irq), green = UART.
@@ -18,6 +20,8 @@ module tvr_board_icebreaker #(
   parameter bit          HasSlice = 1'b0,
   parameter bit          HasLeap  = 1'b0,
   parameter bit          HasBilinear = 1'b0,
+  parameter bit          HasEventCounters = 1'b0,
+  parameter bit          HasComposite = 1'b0,
   parameter int unsigned Baud     = 1_000_000
 ) (
   input  logic CLK,      // 12 MHz
@@ -53,7 +57,8 @@ module tvr_board_icebreaker #(
   tvr_board_core #(
     .Lanes(Lanes), .MemAddrW(16), .MaxBpW(MaxBpW), .MaxBpH(MaxBpH), .MaxOutstanding(4),
     .MaxDimLog2(MaxDimLog2), .HasShade(HasShade), .HasSlice(HasSlice), .HasLeap(HasLeap),
-    .HasBilinear(HasBilinear), .VolDepth(VolDepth), .VolLatency(1), .VolSinglePort(1'b1),
+    .HasBilinear(HasBilinear), .HasEventCounters(HasEventCounters), .HasComposite(HasComposite),
+    .VolDepth(VolDepth), .VolLatency(1), .VolSinglePort(1'b1),
     .ClksPerBit(ClkHz / Baud)
   ) u_system (
     .clk_i(clk), .rst_ni(rst_n), .uart_rx_i(RX), .uart_tx_o(TX),

@@ -1,9 +1,10 @@
-// test_top_lite: tvr_top built without shading, slices, space leaping and the bilinear warp
-// (HasShade = HasSlice = HasLeap = HasBilinear = 0, P = 1, base plane up to 32 x 32, dims up
-// to 32: the core of the iCE40 board), through the frame runner (tb/sim_run.h): every
-// projection equals the reference; a frame that needs a left-out part, and CTRL.SCAN, fail at
-// once with error 8, as config_error_code() says; FEATURES reads 0 and the left-out registers
-// take writes and read 0. Real data: the engine CT and the brain MRI downsampled by 12
+// test_top_lite: tvr_top built without shading, slices, space leaping, the bilinear warp,
+// compositing and the event counters (HasShade = HasSlice = HasLeap = HasBilinear =
+// HasComposite = HasEventCounters = 0, P = 1, base plane up to 32 x 32, dims up to 32: the
+// core of the iCE40 board), through the frame runner (tb/sim_run.h): every built projection
+// equals the reference; a frame that needs a left-out part, and CTRL.SCAN, fail at once with
+// error 8, as config_error_code() says; FEATURES reads 0, the left-out registers take writes
+// and read 0, and only CNT_CYCLES and CNT_PIXELS count. Real data: the engine CT and the brain MRI downsampled by 12
 // (22x22x10, 22x22x10) to fit dims <= 32.
 #include <catch2/catch.hpp>
 
@@ -17,7 +18,7 @@ namespace {
 
 constexpr uint32_t kMaxBp = TVR_LITE_MAX_BP;
 constexpr uint32_t kMaxDim = 1u << TVR_LITE_MAX_DIM_LOG2;
-constexpr uint32_t kFeatures = 0;  // no shading, slices, leaping or bilinear warp
+constexpr uint32_t kFeatures = 0;  // no shading, slices, leaping, bilinear warp, compositing, event counters
 
 
 struct Frame {
@@ -47,7 +48,10 @@ void check_frame(const std::string& what, const Frame& f) {
   REQUIRE(r.failure == "");
   REQUIRE(r.error_code == 0);
   CHECK(r.counters.pixels == uint64_t(f.cfg.out_w) * f.cfg.out_h);
-  CHECK(r.counters.leaps == 0);  // absent counters read 0
+  CHECK(r.counters.cycles > 0);
+  CHECK(r.counters.samples == 0);  // absent counters read 0
+  CHECK(r.counters.bundles == 0);
+  CHECK(r.counters.leaps == 0);
   CHECK(r.counters.leap_steps == 0);
   if (const auto d = tvr_tb::first_difference(r.image, ref.image)) {
     INFO("first difference at (" << d->x << ", " << d->y << "): rtl " << std::hex << d->rtl_rgba << ", ref " << d->ref_rgba);
@@ -61,10 +65,10 @@ const std::vector<std::string> kHead = with({"render", "--phantom", "shepp-logan
 
 }  // namespace
 
-TEST_CASE("top lite: every projection at two views equals the reference", "[rtl]") {
+TEST_CASE("top lite: every built projection at two views equals the reference", "[rtl]") {
   const std::vector<std::vector<std::string>> modes = {
       {"--mode", "firsthit", "--threshold", "40"}, {"--mode", "average"}, {"--mode", "mip"},
-      {"--mode", "minip"}, {"--mode", "composite", "--tf", "ct-bone"}};
+      {"--mode", "minip"}};
   for (const auto& m : modes) {
     check_frame(m[1] + ", az 30 el 20", make(with(with(kHead, m), {"--azimuth", "30", "--elevation", "20"})));
     check_frame(m[1] + ", az -25", make(with(with(kHead, m), {"--azimuth", "-25"})));
@@ -76,7 +80,7 @@ TEST_CASE("top lite: the real CT and MRI, downsampled to fit, render like the re
   const std::string brain = std::string(TVR_DATA_DIR) + "/brain.256x256x109";
   const std::vector<std::vector<std::string>> modes = {
       {"--mode", "firsthit", "--threshold", "80"}, {"--mode", "average"}, {"--mode", "mip"},
-      {"--mode", "minip"}, {"--mode", "composite", "--tf", "ct-bone"}};
+      {"--mode", "minip"}};
   const std::vector<std::string> head = with({"render", engine, "--downsample", "12", "--viewport", "32x32",
                                               "--azimuth", "40", "--elevation", "25"}, kLite);
   for (const auto& m : modes) check_frame("engine / 12, " + m[1], make(with(head, m)));
@@ -84,10 +88,11 @@ TEST_CASE("top lite: the real CT and MRI, downsampled to fit, render like the re
                                             "--vpn", "1,0,0.3", "--vup", "0,0,1"}, kLite)));
 }
 
-TEST_CASE("top lite: shading, a slice, leaping or the bilinear warp end the frame at once with error 8", "[rtl]") {
+TEST_CASE("top lite: shading, compositing, a slice, leaping or the bilinear warp end the frame at once with error 8", "[rtl]") {
   const std::vector<std::string> head = {"render", "--phantom", "shepp-logan:20", "--viewport", "24x24"};
   const std::vector<std::pair<std::string, Frame>> frames = {
       {"phong", make(with(kHead, {"--mode", "firsthit", "--shading", "phong"}))},
+      {"composite", make(with(kHead, {"--mode", "composite", "--tf", "ct-bone"}))},
       {"composite + phong", make(with(kHead, {"--mode", "composite", "--shading", "phong"}))},
       {"slice", make({"slice", "--phantom", "shepp-logan:20", "--viewport", "24x24", "--preset", "axial"})},
       {"leaping", make(with(head, {"--mode", "mip", "--warp", "nearest"}))},

@@ -366,12 +366,12 @@ constexpr uint32_t kIceMaxBp = 32, kIceMaxDim = 32, kIceFeatures = 0;
 
 }  // namespace
 
-TEST_CASE("icebreaker: the engine CT / 12 over the UART equals the reference in every projection", "[rtl][image]") {
+TEST_CASE("icebreaker: the engine CT / 12 over the UART equals the reference in every built projection", "[rtl][image]") {
   UartBoard<Vboard_core> b;
   CHECK(read_reg(b, tvr::reg::kFeatures) == kIceFeatures);
   const std::vector<std::vector<std::string>> modes = {
       {"--mode", "firsthit", "--threshold", "80"}, {"--mode", "average"}, {"--mode", "mip"},
-      {"--mode", "minip"}, {"--mode", "composite", "--tf", "ct-bone"}};
+      {"--mode", "minip"}};
   for (const auto& m : modes) {
     INFO(m[1]);
     const IceFrame f = engine_frame(m, false);
@@ -382,22 +382,27 @@ TEST_CASE("icebreaker: the engine CT / 12 over the UART equals the reference in 
     size_t lit = 0;
     for (uint32_t px : ref.rgba) lit += (px & 0xFFFFFFu) != 0;
     CHECK(lit > ref.rgba.size() / (m[1] == "minip" ? 100 : 10));
+    CHECK(read_reg(b, tvr::reg::kCntCycles) > 0);
+    CHECK(read_reg(b, tvr::reg::kCntSamples) == 0);  // the event counters are not built
   }
 }
 
-TEST_CASE("icebreaker: a leaping frame ends at once with error 8 over the UART", "[rtl]") {
+TEST_CASE("icebreaker: a leaping or a composite frame ends at once with error 8 over the UART", "[rtl]") {
   UartBoard<Vboard_core> b;
-  const IceFrame f = engine_frame({"--mode", "mip"}, true);
-  REQUIRE(tvr::config_error_code(f.cfg, kIceMaxBp, kIceMaxBp, kIceMaxDim, kIceFeatures) == tvr::reg::kErrFeature);
-  const auto writes = tvr::register_writes(f.cfg);
-  for (const auto& w : writes) write_reg(b, w.addr, w.data);
-  write_reg(b, tvr::reg::kCtrl, tvr::reg::kCtrlStart);
-  const auto acks = b.receive(writes.size() + 1, (writes.size() * 8 + 30) * kByteCycles);
-  REQUIRE(acks.size() == writes.size() + 1);
-  const uint32_t status = read_reg(b, tvr::reg::kStatus);
-  CHECK((status & tvr::reg::kStatusDone) != 0);
-  CHECK((status & tvr::reg::kStatusError) != 0);
-  CHECK(tvr::reg::status_error_code(status) == tvr::reg::kErrFeature);
-  CHECK(read_reg(b, tvr::reg::kCntPixels) == 0);
+  for (const IceFrame& f : {engine_frame({"--mode", "mip"}, true),
+                            engine_frame({"--mode", "composite", "--tf", "ct-bone"}, false)}) {
+    REQUIRE(tvr::config_error_code(f.cfg) == 0);  // the full core renders it
+    REQUIRE(tvr::config_error_code(f.cfg, kIceMaxBp, kIceMaxBp, kIceMaxDim, kIceFeatures) == tvr::reg::kErrFeature);
+    const auto writes = tvr::register_writes(f.cfg);
+    for (const auto& w : writes) write_reg(b, w.addr, w.data);
+    write_reg(b, tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+    const auto acks = b.receive(writes.size() + 1, (writes.size() * 8 + 30) * kByteCycles);
+    REQUIRE(acks.size() == writes.size() + 1);
+    const uint32_t status = read_reg(b, tvr::reg::kStatus);
+    CHECK((status & tvr::reg::kStatusDone) != 0);
+    CHECK((status & tvr::reg::kStatusError) != 0);
+    CHECK(tvr::reg::status_error_code(status) == tvr::reg::kErrFeature);
+    CHECK(read_reg(b, tvr::reg::kCntPixels) == 0);
+  }
 }
 #endif

@@ -70,6 +70,7 @@ if(_board_sim AND TARGET tvr_ref)
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
     VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=16 -GMaxBpW=32 -GMaxBpH=32 -GMaxDimLog2=5
                    -GMaxOutstanding=4 -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
+                   -GHasEventCounters=0 -GHasComposite=0
                    -GVolDepth=${TVR_ICE_VOL_DEPTH} -GVolSinglePort=1'b1
                    -GClksPerBit=${TVR_ICE_CLKS_PER_BIT}
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)

@@ -1,6 +1,6 @@
 # The reduced core of the iCE40 board (rtl/board/tvr_board_icebreaker.sv): tvr_top without
-# shading, slices, space leaping and the bilinear warp (HasShade = HasSlice = HasLeap =
-# HasBilinear = 0), P = 1, base plane up to 32 x 32, dims up to 32. The model is tb/'s
+# shading, slices, space leaping, the bilinear warp, compositing and the event counters
+# (HasShade = HasSlice = HasLeap = HasBilinear = HasComposite = HasEventCounters = 0), P = 1, base plane up to 32 x 32, dims up to 32. The model is tb/'s
 # tvr_sim_lite (tb/CMakeLists.txt sets its parameters); tvr_lite_tests (test_top_lite.cpp)
 # renders phantoms and the real volumes (downsampled to fit) through it against the
 # reference. Included by tests/rtl/CMakeLists.txt after the testbench; ctest prefix "rtl/".

@@ -43,10 +43,12 @@ constexpr uint32_t kLutTf = 0, kLutSpec = 1, kLutRsqrt = 2;
 constexpr uint32_t kErrNone = 0, kErrVolume = 1, kErrLine = 2, kErrBasePlane = 3, kErrViewport = 4;
 constexpr uint32_t kErrMode = 5, kErrAxes = 6, kErrParam = 7, kErrFeature = 8;
 // FEATURES bits: the parts of the core the build has (tvr_top HasShade, HasSlice, HasLeap,
-// HasBilinear).
+// HasBilinear, HasEventCounters, HasComposite).
 constexpr uint32_t kFeatureShade = 1u << 0, kFeatureSlice = 1u << 1;
 constexpr uint32_t kFeatureLeap = 1u << 2, kFeatureBilinear = 1u << 3;
-constexpr uint32_t kFeaturesAll = kFeatureShade | kFeatureSlice | kFeatureLeap | kFeatureBilinear;
+constexpr uint32_t kFeatureEventCounters = 1u << 4, kFeatureComposite = 1u << 5;
+constexpr uint32_t kFeaturesAll = kFeatureShade | kFeatureSlice | kFeatureLeap | kFeatureBilinear |
+                                  kFeatureEventCounters | kFeatureComposite;
 }  // namespace reg
 
 struct RegWrite {
