@@ -5,9 +5,7 @@
 //   prefix-count build (about Nk + 257 cycles), then the bundles; done_o follows the last
 //   pixel. Scan and frame never overlap. HasLeap = 0 builds no brick scan and no brick map
 //   (the traverser walks every step, as MODE.leap = 0): scan_i is answered by scan_done_o in the
-//   next cycle, nothing is read. The compositor's divider does 8 iterations per stage when
-//   dims <= 32 (its 7-bit subtractions are short), else 4. Mirrors the base-plane part of
-//   tvr::render_frame.
+//   next cycle, nothing is read. Mirrors the base-plane part of tvr::render_frame.
 module tvr_raycaster #(
   parameter int unsigned Lanes          = 4,
   parameter bit          HasLeap        = 1'b1,  // 0: no space leaping, no brick scan
@@ -264,7 +262,7 @@ module tvr_raycaster #(
   // ---------------------------------------------------------------- compositor
   tvr_compositor #(
     .Lanes(Lanes), .BundleW(BundleW), .MaxDimLog2(MaxDimLog2), .HasHitPos(HasShade),
-    .HasComposite(HasComposite), .DivStageBits(MaxDimLog2 <= 5 ? 8 : 4)
+    .HasComposite(HasComposite)
   ) u_compositor (
     .clk_i, .rst_ni, .cfg_i, .lut_wr_i,
     .frame_start_i (start_i),

@@ -95,7 +95,7 @@ module tvr_warp #(
   // u, v of the current pixel and of the current row's start. One adder per axis: the next
   // pixel (u + M00, v + M10) or, at the end of a row, the next row's start (ur + M01,
   // vr + M11); the frame's first pixel loads T0, T1 into both (a mux in front of each
-  // register, so that it packs with its flip-flop).
+  // register, so that it packs with its flip-flop in one iCE40 logic cell).
   logic signed [AccW-1:0] u_q, v_q, ur_q, vr_q, u_base, v_base, u_next, v_next, u_load, v_load;
   logic signed [31:0]     u_inc, v_inc;
 
@@ -114,8 +114,10 @@ module tvr_warp #(
       v_q <= coord_load ? v_load : v_next;
     end
     if (coord_load || (coord_step && last_x_q)) begin
-      ur_q <= coord_load ? u_load : u_next;
-      vr_q <= coord_load ? v_load : v_next;
+      // The same values as coord_load ? load : next, selected by another signal, so that
+      // synthesis keeps one mux per register instead of sharing one between u_q and ur_q.
+      ur_q <= (last_x_q && !coord_load) ? u_next : u_load;
+      vr_q <= (last_x_q && !coord_load) ? v_next : v_load;
     end
   end
 
