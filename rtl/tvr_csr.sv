@@ -8,7 +8,9 @@
 //     cfg_o, and in a block RAM shadow (one 32-bit word per register), which the AXI read
 //     answers from, so there is no wide read-back mux. A word never written since reset reads
 //     0 (one flag per register); its first write stores the unstrobed bytes as 0.
-//   - cfg_err_o: the code of the first failing check, in the order of FrameConfig::validate().
+//   - cfg_err_o: the code of the first failing check, in the order of FrameConfig::validate(),
+//     registered (it follows the registers by one cycle; CTRL.START comes at least two cycles
+//     after the last configuration write, so it sees them all).
 //   - CTRL.START (bit 0) and CTRL.SCAN (bit 1) become one-cycle pulses when not BUSY.
 //   - LUT_DATA drives lut_wr_o for one cycle with the LUT_ADDR table/index, then index + 1.
 //   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
@@ -130,6 +132,7 @@ module tvr_csr #(
       tvr_pkg::RegSliceSx, tvr_pkg::RegSliceSy, tvr_pkg::RegSliceSz,
       tvr_pkg::RegSliceTx, tvr_pkg::RegSliceTy, tvr_pkg::RegSliceTz:
                  absent_reg = !HasSlice;
+      tvr_pkg::RegOpacity: absent_reg = !HasComposite;
       default:   absent_reg = 1'b0;
     endcase
   endfunction
@@ -581,21 +584,27 @@ module tvr_csr #(
   assign bad_shade_regs = HasShade && (out_q14(cfg_o.smooth_thr) || bad_vectors || bad_k);
 
   // The order of FrameConfig::validate(): the first failing check names the error.
+  logic [7:0] cfg_err, cfg_err_q;
   always_comb begin
-    if (bad_feature)                                 cfg_err_o = tvr_pkg::ErrFeature;
-    else if (bad_volume)                             cfg_err_o = tvr_pkg::ErrVolume;
-    else if (bad_mode_range)                         cfg_err_o = tvr_pkg::ErrMode;
-    else if (bad_viewport)                           cfg_err_o = tvr_pkg::ErrViewport;
-    else if (cfg_o.op_slice)                         cfg_err_o = tvr_pkg::ErrNone;
-    else if (cfg_o.k_axis == 2'd3)                   cfg_err_o = tvr_pkg::ErrAxes;
+    if (bad_feature)                                 cfg_err = tvr_pkg::ErrFeature;
+    else if (bad_volume)                             cfg_err = tvr_pkg::ErrVolume;
+    else if (bad_mode_range)                         cfg_err = tvr_pkg::ErrMode;
+    else if (bad_viewport)                           cfg_err = tvr_pkg::ErrViewport;
+    else if (cfg_o.op_slice)                         cfg_err = tvr_pkg::ErrNone;
+    else if (cfg_o.k_axis == 2'd3)                   cfg_err = tvr_pkg::ErrAxes;
     else if (bad_line(cfg_o.a_num, cfg_o.a_den, cfg_o.a_init) ||
-             bad_line(cfg_o.b_num, cfg_o.b_den, cfg_o.b_init)) cfg_err_o = tvr_pkg::ErrLine;
-    else if (bad_bp_size || bad_bp_origin)           cfg_err_o = tvr_pkg::ErrBasePlane;
-    else if (cfg_o.opacity_limit[16] && cfg_o.opacity_limit[15:0] != 16'd0) cfg_err_o = tvr_pkg::ErrParam;
-    else if (bad_smooth_k || cfg_o.max_jump == 4'd0 || bad_surface) cfg_err_o = tvr_pkg::ErrMode;
-    else if (bad_shade_regs)                         cfg_err_o = tvr_pkg::ErrParam;
-    else                                             cfg_err_o = tvr_pkg::ErrNone;
+             bad_line(cfg_o.b_num, cfg_o.b_den, cfg_o.b_init)) cfg_err = tvr_pkg::ErrLine;
+    else if (bad_bp_size || bad_bp_origin)           cfg_err = tvr_pkg::ErrBasePlane;
+    else if (HasComposite && cfg_o.opacity_limit[16] && cfg_o.opacity_limit[15:0] != 16'd0) cfg_err = tvr_pkg::ErrParam;
+    else if (bad_smooth_k || cfg_o.max_jump == 4'd0 || bad_surface) cfg_err = tvr_pkg::ErrMode;
+    else if (bad_shade_regs)                         cfg_err = tvr_pkg::ErrParam;
+    else                                             cfg_err = tvr_pkg::ErrNone;
   end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) cfg_err_q <= tvr_pkg::ErrNone;
+    else cfg_err_q <= cfg_err;
+  end
+  assign cfg_err_o = cfg_err_q;
 
   // ---------------------------------------------------------------- counters
   // Counter i at 0x100 + 4i; CNT_LEAPS (2) and CNT_LEAP_STEPS (3) exist only with HasLeap,

@@ -93,16 +93,16 @@ module tvr_leap_traverser #(
   localparam int unsigned CrossW = MaxDimLog2 + 1;   // crossing-table address: 0 .. Steps
 
   // ---------------------------------------------------------------- frame constants, helpers
+  // The ray-axis sizes, registered (off the set-up's timing paths): cfg_i holds still while a
+  // frame runs (tvr_csr refuses writes while BUSY), and bundles come many cycles after START
+  // (template generation first).
   logic [8:0] na, nb, nk;
-  always_comb begin
+  always_ff @(posedge clk_i) begin
     unique case (cfg_i.k_axis)
-      2'd0:    begin na = {1'b0, cfg_i.ny_m1}; nb = {1'b0, cfg_i.nz_m1}; nk = {1'b0, cfg_i.nx_m1}; end
-      2'd1:    begin na = {1'b0, cfg_i.nz_m1}; nb = {1'b0, cfg_i.nx_m1}; nk = {1'b0, cfg_i.ny_m1}; end
-      default: begin na = {1'b0, cfg_i.nx_m1}; nb = {1'b0, cfg_i.ny_m1}; nk = {1'b0, cfg_i.nz_m1}; end
+      2'd0:    begin na <= 9'(cfg_i.ny_m1) + 9'd1; nb <= 9'(cfg_i.nz_m1) + 9'd1; nk <= 9'(cfg_i.nx_m1) + 9'd1; end
+      2'd1:    begin na <= 9'(cfg_i.nz_m1) + 9'd1; nb <= 9'(cfg_i.nx_m1) + 9'd1; nk <= 9'(cfg_i.ny_m1) + 9'd1; end
+      default: begin na <= 9'(cfg_i.nx_m1) + 9'd1; nb <= 9'(cfg_i.ny_m1) + 9'd1; nk <= 9'(cfg_i.nz_m1) + 9'd1; end
     endcase
-    na = na + 9'd1;
-    nb = nb + 9'd1;
-    nk = nk + 9'd1;
   end
   logic signed [13:0] na_s, nb_s;
   assign na_s = $signed({5'd0, na});
@@ -905,21 +905,27 @@ module tvr_leap_traverser #(
       else if (sa_ready) sa_valid_q <= sa_load;
     end
 
-    // The addresses of section 4 with hi = lo + P - 1 and y = neg ? lo : -lo (one negation per
-    // axis, then one adder per address):
+    // The addresses of section 4 with hi = lo + P - 1 and y = neg ? lo : -lo:
     //   neg = 0: s_in at cl(-hi) = cl(y + 1 - P),        s_out at cl(Na - lo) = cl(y + Na);
     //   neg = 1: s_in at cl(lo - (Na-1)) = cl(y + 1 - Na), s_out at cl(hi + 1) = cl(y + P);
-    // axis b the same with P = 1.
+    // axis b the same with P = 1. As -lo = ~lo + 1, each is cl((neg ? lo : ~lo) + k) with a
+    // frame constant k (registered like na, nb): one adder per address.
+    logic signed [13:0] k_in_a_q, k_out_a_q, k_in_b_q, k_out_b_q;
+    always_ff @(posedge clk_i) begin
+      k_in_a_q  <= cfg_i.a_neg ? 14'sd1 - na_s : 14'sd2 - $signed(14'(Lanes));
+      k_out_a_q <= cfg_i.a_neg ? $signed(14'(Lanes)) : na_s + 14'sd1;
+      k_in_b_q  <= cfg_i.b_neg ? 14'sd1 - nb_s : 14'sd1;
+      k_out_b_q <= cfg_i.b_neg ? 14'sd1 : nb_s + 14'sd1;
+    end
     logic [CrossW-1:0] sa_in_a_addr, sa_out_a_addr, sa_in_b_addr, sa_out_b_addr;
     always_comb begin
-      logic signed [13:0] y_a, y_b, lanes_s;
-      lanes_s       = $signed(14'(Lanes));
-      y_a           = cfg_i.a_neg ? 14'(in_i_lo_i) : 14'sd0 - 14'(in_i_lo_i);
-      y_b           = cfg_i.b_neg ? 14'(in_j_i) : 14'sd0 - 14'(in_j_i);
-      sa_in_a_addr  = clamp256(y_a + (cfg_i.a_neg ? 14'sd1 - na_s : 14'sd1 - lanes_s));
-      sa_out_a_addr = clamp256(y_a + (cfg_i.a_neg ? lanes_s : na_s));
-      sa_in_b_addr  = clamp256(y_b + (cfg_i.b_neg ? 14'sd1 - nb_s : 14'sd0));
-      sa_out_b_addr = clamp256(y_b + (cfg_i.b_neg ? 14'sd1 : nb_s));
+      logic signed [13:0] x_a, x_b;
+      x_a           = cfg_i.a_neg ? 14'(in_i_lo_i) : ~14'(in_i_lo_i);
+      x_b           = cfg_i.b_neg ? 14'(in_j_i) : ~14'(in_j_i);
+      sa_in_a_addr  = clamp256(x_a + k_in_a_q);
+      sa_out_a_addr = clamp256(x_a + k_out_a_q);
+      sa_in_b_addr  = clamp256(x_b + k_in_b_q);
+      sa_out_b_addr = clamp256(x_b + k_out_b_q);
     end
     logic [8:0] sa_in_a_q, sa_out_a_q, sa_in_b_q, sa_out_b_q;   // RAM outputs
     logic       sa_in_a_top_q, sa_out_a_top_q, sa_in_b_top_q, sa_out_b_top_q;

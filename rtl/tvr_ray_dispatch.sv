@@ -17,43 +17,50 @@ module tvr_ray_dispatch #(
   output logic [Lanes-1:0]    out_alive_o,
   output logic                out_last_o
 );
-  logic        active_q;
-  logic [15:0] row_q, col_q;
-
-  logic [16:0] col_next;
-  logic        row_end, frame_end;
-  assign col_next  = {1'b0, col_q} + 17'(Lanes);
-  assign row_end   = col_next >= {1'b0, cfg_i.bp_w};
-  assign frame_end = row_end && ({1'b0, row_q} + 17'd1 >= {1'b0, cfg_i.bp_h});
+  // Lane 0's i and the row's j are counted directly (the bundle leaves from registers): i runs
+  // i0, i0 + P, .. while i < i_end = i0 + Wb, j runs j0 .. j_end - 1 = j0 + Hb - 1. i_end and
+  // j_end are registered from cfg_i, which holds still from the last register write to well
+  // past start_i.
+  logic               active_q;
+  logic signed [17:0] i_q, j_q, i_end_q, j_end_q, i_next;
+  logic               row_end, frame_end;
+  assign i_next    = i_q + $signed(18'(Lanes));
+  assign row_end   = i_next >= i_end_q;
+  assign frame_end = row_end && (j_q + 18'sd1 >= j_end_q);
 
   assign out_valid_o = active_q;
-  assign out_i_lo_o  = 12'(cfg_i.i0 + $signed({1'b0, col_q}));
-  assign out_j_o     = 12'(cfg_i.j0 + $signed({1'b0, row_q}));
+  assign out_i_lo_o  = 12'(i_q);
+  assign out_j_o     = 12'(j_q);
   assign out_last_o  = frame_end;
 
   always_comb begin
     for (int unsigned l = 0; l < Lanes; l++) begin
-      out_alive_o[l] = ({1'b0, col_q} + 17'(l)) < {1'b0, cfg_i.bp_w};
+      out_alive_o[l] = i_q + $signed(18'(l)) < i_end_q;
     end
+  end
+
+  always_ff @(posedge clk_i) begin
+    i_end_q <= 18'(cfg_i.i0) + $signed({2'b00, cfg_i.bp_w});
+    j_end_q <= 18'(cfg_i.j0) + $signed({2'b00, cfg_i.bp_h});
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       active_q <= 1'b0;
-      row_q    <= '0;
-      col_q    <= '0;
+      i_q      <= '0;
+      j_q      <= '0;
     end else if (start_i) begin
       active_q <= (cfg_i.bp_w != '0) && (cfg_i.bp_h != '0);
-      row_q    <= '0;
-      col_q    <= '0;
+      i_q      <= 18'(cfg_i.i0);
+      j_q      <= 18'(cfg_i.j0);
     end else if (active_q && out_ready_i) begin
       if (frame_end) begin
         active_q <= 1'b0;
       end else if (row_end) begin
-        col_q <= '0;
-        row_q <= row_q + 16'd1;
+        i_q <= 18'(cfg_i.i0);
+        j_q <= j_q + 18'sd1;
       end else begin
-        col_q <= col_next[15:0];
+        i_q <= i_next;
       end
     end
   end

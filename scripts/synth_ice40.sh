@@ -11,7 +11,7 @@
 set -euo pipefail
 source "$(dirname "$0")/synth_common.sh"
 
-device=up5k lanes=1 maxbp=32 voldepth= maxdim=5 freq=24 tmo=1800
+device=up5k lanes=1 maxbp=32 voldepth= maxdim=5 freq=18 tmo=1800
 while [ $# -gt 0 ]; do
   case "$1" in
     --device) device="$2"; shift 2 ;;

@@ -119,7 +119,7 @@ uint32_t config_error_code(const FrameConfig& c, uint32_t max_bp_w, uint32_t max
   if (bad_line(c.line_a) || bad_line(c.line_b)) return reg::kErrLine;
   if (c.bp_w < 1 || c.bp_h < 1 || c.bp_w > max_bp_w || c.bp_h > max_bp_h) return reg::kErrBasePlane;
   if (c.i0 < -255 || c.i0 > 0 || c.j0 < -255 || c.j0 > 0) return reg::kErrBasePlane;
-  if (c.opacity_limit > 65536) return reg::kErrParam;
+  if ((features & reg::kFeatureComposite) && c.opacity_limit > 65536) return reg::kErrParam;  // else not built
   if ((c.smooth_k != 0 && c.smooth_k != 3 && c.smooth_k != 5) || c.max_jump == 0) return reg::kErrMode;
   if (c.shade && c.mode != Mode::FirstHit && c.mode != Mode::Composite) return reg::kErrMode;
   if (!has_shade) return reg::kErrNone;  // the shading registers are not built

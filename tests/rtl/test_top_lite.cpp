@@ -123,10 +123,15 @@ TEST_CASE("top lite: FEATURES is 0, the left-out registers read 0 and are not ch
   f.cfg.normal_scale[1] = 0;
   CHECK(tvr::config_error_code(f.cfg) == tvr::reg::kErrParam);
   CHECK(tvr::config_error_code(f.cfg, kMaxBp, kMaxBp, kMaxDim, kFeatures) == 0);
+  Frame g = clean;
+  g.cfg.opacity_limit = 70000;  // the opacity limit is composite's: not built either
+  CHECK(tvr::config_error_code(g.cfg) == tvr::reg::kErrParam);
+  CHECK(tvr::config_error_code(g.cfg, kMaxBp, kMaxBp, kMaxDim, kFeatures) == 0);
   namespace r = tvr::reg;
   tvr_tb::SimOptions opt;
-  opt.extra_writes = {{r::kLightA, 20000}, {r::kNScale, 0}, {r::kSliceOx, 0x12345678}};
-  opt.read_back = {r::kFeatures, r::kLightA, r::kNScale, r::kKaKdKs, r::kSliceOx, r::kSliceTz, r::kWarpM00};
+  opt.extra_writes = {{r::kLightA, 20000}, {r::kNScale, 0}, {r::kSliceOx, 0x12345678}, {r::kOpacity, 70000}};
+  opt.read_back = {r::kFeatures, r::kLightA, r::kNScale, r::kKaKdKs, r::kSliceOx, r::kSliceTz, r::kOpacity,
+                   r::kWarpM00};
   const tvr_tb::SimResult res = tvr_tb::sim_frame_lite(f.cfg, f.vol, opt);
   REQUIRE(res.failure == "");
   CHECK(res.error_code == 0);
