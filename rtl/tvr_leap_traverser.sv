@@ -920,8 +920,8 @@ module tvr_leap_traverser #(
     logic [CrossW-1:0] sa_in_a_addr, sa_out_a_addr, sa_in_b_addr, sa_out_b_addr;
     always_comb begin
       logic signed [13:0] x_a, x_b;
-      x_a           = cfg_i.a_neg ? 14'(in_i_lo_i) : ~14'(in_i_lo_i);
-      x_b           = cfg_i.b_neg ? 14'(in_j_i) : ~14'(in_j_i);
+      x_a           = cfg_i.a_neg ? 14'(in_i_lo_i) : ~(14'(in_i_lo_i));
+      x_b           = cfg_i.b_neg ? 14'(in_j_i) : ~(14'(in_j_i));
       sa_in_a_addr  = clamp256(x_a + k_in_a_q);
       sa_out_a_addr = clamp256(x_a + k_out_a_q);
       sa_in_b_addr  = clamp256(x_b + k_in_b_q);

@@ -20,28 +20,28 @@ module tvr_ray_dispatch #(
   // Lane 0's i and the row's j are counted directly (the bundle leaves from registers): i runs
   // i0, i0 + P, .. while i < i_end = i0 + Wb, j runs j0 .. j_end - 1 = j0 + Hb - 1. i_end and
   // j_end are registered from cfg_i, which holds still from the last register write to well
-  // past start_i.
+  // past start_i. 12 bits hold them: a frame has i0, j0 in -255 .. 0 and Wb, Hb <= 512.
   logic               active_q;
-  logic signed [17:0] i_q, j_q, i_end_q, j_end_q, i_next;
+  logic signed [11:0] i_q, j_q, i_end_q, j_end_q, i_next;
   logic               row_end, frame_end;
-  assign i_next    = i_q + $signed(18'(Lanes));
+  assign i_next    = i_q + $signed(12'(Lanes));
   assign row_end   = i_next >= i_end_q;
-  assign frame_end = row_end && (j_q + 18'sd1 >= j_end_q);
+  assign frame_end = row_end && (j_q + 12'sd1 >= j_end_q);
 
   assign out_valid_o = active_q;
-  assign out_i_lo_o  = 12'(i_q);
-  assign out_j_o     = 12'(j_q);
+  assign out_i_lo_o  = i_q;
+  assign out_j_o     = j_q;
   assign out_last_o  = frame_end;
 
   always_comb begin
     for (int unsigned l = 0; l < Lanes; l++) begin
-      out_alive_o[l] = i_q + $signed(18'(l)) < i_end_q;
+      out_alive_o[l] = i_q + $signed(12'(l)) < i_end_q;
     end
   end
 
   always_ff @(posedge clk_i) begin
-    i_end_q <= 18'(cfg_i.i0) + $signed({2'b00, cfg_i.bp_w});
-    j_end_q <= 18'(cfg_i.j0) + $signed({2'b00, cfg_i.bp_h});
+    i_end_q <= 12'(cfg_i.i0) + $signed({2'b00, cfg_i.bp_w[9:0]});
+    j_end_q <= 12'(cfg_i.j0) + $signed({2'b00, cfg_i.bp_h[9:0]});
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -51,14 +51,14 @@ module tvr_ray_dispatch #(
       j_q      <= '0;
     end else if (start_i) begin
       active_q <= (cfg_i.bp_w != '0) && (cfg_i.bp_h != '0);
-      i_q      <= 18'(cfg_i.i0);
-      j_q      <= 18'(cfg_i.j0);
+      i_q      <= 12'(cfg_i.i0);
+      j_q      <= 12'(cfg_i.j0);
     end else if (active_q && out_ready_i) begin
       if (frame_end) begin
         active_q <= 1'b0;
       end else if (row_end) begin
-        i_q <= 18'(cfg_i.i0);
-        j_q <= j_q + 18'sd1;
+        i_q <= 12'(cfg_i.i0);
+        j_q <= j_q + 12'sd1;
       end else begin
         i_q <= i_next;
       end

@@ -88,14 +88,15 @@ module tvr_uart_bridge (
     end
   end
 
-  // TX queue, 8 bytes.
-  logic [7:0] txq_mem [8];
-  logic [2:0] txq_wr_q, txq_rd_q;
-  logic [3:0] txq_count_q;
+  // TX queue, 2 bytes: the transmitter takes a byte per 10 bit times, so a deeper queue
+  // would only hold bytes that wait anyway.
+  logic [7:0] txq_mem [2];
+  logic       txq_wr_q, txq_rd_q;
+  logic [1:0] txq_count_q;
   logic       txq_push, txq_pop;
   logic [7:0] txq_in;
   assign txq_pop    = tx_valid_o && tx_ready_i;
-  assign tx_valid_o = txq_count_q != 4'd0;
+  assign tx_valid_o = txq_count_q != 2'd0;
   assign tx_data_o  = txq_mem[txq_rd_q];
   always_ff @(posedge clk_i) begin
     if (txq_push) txq_mem[txq_wr_q] <= txq_in;
@@ -106,12 +107,12 @@ module tvr_uart_bridge (
       txq_rd_q    <= '0;
       txq_count_q <= '0;
     end else begin
-      if (txq_push) txq_wr_q <= txq_wr_q + 3'd1;
-      if (txq_pop)  txq_rd_q <= txq_rd_q + 3'd1;
-      txq_count_q <= txq_count_q + 4'(txq_push) - 4'(txq_pop);
+      if (txq_push) txq_wr_q <= !txq_wr_q;
+      if (txq_pop)  txq_rd_q <= !txq_rd_q;
+      txq_count_q <= txq_count_q + 2'(txq_push) - 2'(txq_pop);
     end
   end
-  assign txq_push = state_q == StEmit && emit_n_q != 3'd0 && txq_count_q != 4'd8;
+  assign txq_push = state_q == StEmit && emit_n_q != 3'd0 && txq_count_q != 2'd2;
   assign txq_in   = emit_q[7:0];
 
   assign rx_take = rx_pend_q && (state_q == StOp || state_q == StArgs || state_q == StVolume);
