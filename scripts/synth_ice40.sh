@@ -2,7 +2,7 @@
 # synth_ice40.sh: iCE40 flow. Debian yosys (synth_ice40) + nextpnr-ice40 + icepack, with the
 # iCEBreaker board top (rtl/board/tvr_board_icebreaker.sv) around the unchanged core.
 #   scripts/synth_ice40.sh [--device up5k|hx8k] [--lanes P] [--maxbp N] [--voldepth N]
-#                          [--maxdimlog2 N] [--freq MHz] [--timeout S]
+#                          [--maxdimlog2 N] [--freq MHz] [--seed N] [--timeout S]
 #   up5k: iCEBreaker (iCE40UP5K-SG48, constraints/icebreaker.pcf, DSPs used, the volume in
 #   SPRAM; default volume 32768 voxels), placed and routed; hx8k: Yosys only, an estimate (no
 #   HX8K board top: no DSPs or SPRAM, the volume in EBR; default 4096 voxels).
@@ -11,7 +11,7 @@
 set -euo pipefail
 source "$(dirname "$0")/synth_common.sh"
 
-device=up5k lanes=1 maxbp=32 voldepth= maxdim=5 freq=18 tmo=1800
+device=up5k lanes=1 maxbp=32 voldepth= maxdim=5 freq=18 seed=1 tmo=1800
 while [ $# -gt 0 ]; do
   case "$1" in
     --device) device="$2"; shift 2 ;;
@@ -20,6 +20,7 @@ while [ $# -gt 0 ]; do
     --voldepth) voldepth="$2"; shift 2 ;;
     --maxdimlog2) maxdim="$2"; shift 2 ;;
     --freq) freq="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
     --timeout) tmo="$2"; shift 2 ;;
     -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "synth_ice40: unknown option '$1'" >&2; exit 2 ;;
@@ -66,7 +67,7 @@ fi
 
 echo "synth_ice40: nextpnr-ice40 --$device --freq $freq -> $dir/nextpnr.log"
 if timeout "$tmo" nextpnr-ice40 "${pnr_dev[@]}" --json "$dir/$top.json" --asc "$dir/$top.asc" \
-     --freq "$freq" --timing-allow-fail --log "$dir/nextpnr.log" -q; then
+     --freq "$freq" --seed "$seed" --timing-allow-fail --log "$dir/nextpnr.log" -q; then
   icepack "$dir/$top.asc" "$dir/$top.bin"
   python3 "$REPORT" result "$dir" ice40 "$dir/stat.json" "$dir/nextpnr.log"
   if grep -q "FAIL at" "$dir/nextpnr.log"; then st="placed and routed, misses $freq MHz"

@@ -1,5 +1,5 @@
 // tvr_board_icebreaker: iCEBreaker (iCE40 UP5K) top. The 12 MHz oscillator feeds an
-//   SB_PLL40_PAD (24 MHz core clock); the user button and PLL lock release the reset through
+//   SB_PLL40_PAD (18 MHz core clock); the user button and PLL lock release the reset through
 //   tvr_reset_sync; tvr_board_core (UART bridge, on-chip volume, unchanged tvr_top) runs on it.
 //   The core is built without shading, slices, space leaping, the bilinear warp, compositing
 //   and the event counters (HasShade / HasSlice / HasLeap / HasBilinear / HasComposite /
@@ -31,15 +31,16 @@ module tvr_board_icebreaker #(
   output logic LEDR_N,
   output logic LEDG_N
 );
-  localparam int unsigned ClkHz = 24_000_000;
+  localparam int unsigned ClkHz = 18_000_000;
 
   logic clk, pll_locked, rst_n;
 
-  // 12 MHz * (DIVF + 1) / (2^DIVQ * (DIVR + 1)) = 12 * 64 / 32 = 24 MHz (icepll -i 12 -o 24).
+  // 12 MHz * (DIVF + 1) / (2^DIVQ * (DIVR + 1)) = 12 * 48 / 32 = 18 MHz (icepll -i 12 -o 18),
+  // an exact multiple of the baud rate.
   SB_PLL40_PAD #(
     .FEEDBACK_PATH("SIMPLE"),
     .DIVR(4'b0000),
-    .DIVF(7'b0111111),
+    .DIVF(7'b0101111),
     .DIVQ(3'b101),
     .FILTER_RANGE(3'b001)
   ) u_pll (
