@@ -23,8 +23,8 @@ run() {
   "$@" --timeout "$tmo" >> "$log" 2>&1 || echo "synth:   (failed or did not fit: see its result.txt)" | tee -a "$log"
 }
 
-run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 32768 --freq 24
-run "$ROOT/scripts/synth_ice40.sh" --device hx8k --lanes 1 --maxbp 32 --voldepth 4096 --freq 24
+run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 32768 --freq 18
+run "$ROOT/scripts/synth_ice40.sh" --device hx8k --lanes 1 --maxbp 32 --voldepth 4096
 run "$ROOT/scripts/synth_ecp5.sh" --lanes 4 --maxbp 128 --voldepth 16384 --freq 20
 if [ "${SYN_QUICK:-0}" != 1 ]; then
   run "$ROOT/scripts/synth_ecp5.sh" --lanes 8 --maxbp 128 --voldepth 8192 --freq 20
