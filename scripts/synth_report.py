@@ -78,14 +78,15 @@ def parse_pnr(log_path):
     if clocks:
         name = min(clocks, key=lambda k: clocks[k][0])
         fmax, target = clocks[name]
-    # The last critical path report block.
+    # The last critical path report block of that clock (nextpnr-ice40 also reports a
+    # constant net it routes as a clock, e.g. '$PACKER_GND_NET_$glb_clk').
     start = None
     for i, line in enumerate(lines):
-        if "Critical path report for clock" in line:
+        if "Critical path report for clock" in line and (not clocks or "'%s'" % name in line):
             start = i
     if start is not None:
-        for line in lines[start:]:
-            if "Max frequency" in line or "Slack histogram" in line:
+        for i, line in enumerate(lines[start:]):
+            if "Max frequency" in line or "Slack histogram" in line or (i and "Critical path report" in line):
                 break
             if "Defined in:" in line or re.match(r"^Info:\s+/", line):
                 continue  # source locations: long and not needed to read the path
