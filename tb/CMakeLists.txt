@@ -60,8 +60,8 @@ endforeach()
 
 # The reduced core of the iCE40 board (rtl/board/tvr_board_icebreaker.sv): P = 1, base plane
 # up to 32 x 32, dims up to 32, no shading, slices, leaping, bilinear warp, compositing or
-# event counters. Its model is the
-# library tvr_sim_lite (sim_frame_lite) behind tvr-sim-lite and tests/rtl/units_lite.cmake.
+# event counters. Its model is the library tvr_sim_lite (sim_frame_lite) behind tvr-sim-lite
+# and tests/rtl/units_lite.cmake.
 set(TVR_LITE_MAX_BP 32)
 set(TVR_LITE_MAX_DIM_LOG2 5)
 set_property(GLOBAL PROPERTY TVR_LITE_MAX_BP ${TVR_LITE_MAX_BP})

@@ -4,8 +4,8 @@
 // core of the iCE40 board), through the frame runner (tb/sim_run.h): every built projection
 // equals the reference; a frame that needs a left-out part, and CTRL.SCAN, fail at once with
 // error 8, as config_error_code() says; FEATURES reads 0, the left-out registers take writes
-// and read 0, and only CNT_CYCLES and CNT_PIXELS count. Real data: the engine CT and the brain MRI downsampled by 12
-// (22x22x10, 22x22x10) to fit dims <= 32.
+// and read 0, and only CNT_CYCLES and CNT_PIXELS count. Real data: the engine CT and the
+// brain MRI downsampled by 12 (22x22x10, 22x22x10) to fit dims <= 32.
 #include <catch2/catch.hpp>
 
 #include "compare.h"
