@@ -1,0 +1,160 @@
+// Image-quality checks of whole frames against analytic answers: surface normals recovered
+// from shaded renders of a sphere (photometric stereo with three diffuse lights), compared
+// with the sphere's true normal. Only the view's definition (ref/README.md section 1 and the
+// viewport mapping of section 9) is taken from the code's spec; the geometry is computed here.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tvr/renderer.h"
+#include "tvr/view.h"
+
+using namespace tvr;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct V3 {
+  double x, y, z;
+};
+V3 operator+(V3 p, V3 q) { return {p.x + q.x, p.y + q.y, p.z + q.z}; }
+V3 operator-(V3 p, V3 q) { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
+V3 operator*(double s, V3 p) { return {s * p.x, s * p.y, s * p.z}; }
+double dot(V3 p, V3 q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
+V3 cross(V3 p, V3 q) { return {p.y * q.z - p.z * q.y, p.z * q.x - p.x * q.z, p.x * q.y - p.y * q.x}; }
+V3 unit(V3 p) { return (1.0 / std::sqrt(dot(p, p))) * p; }
+
+// The test sphere: radius 50 voxels about the centre of a 112^3 volume, value 200 inside.
+// Binary: 200 where |p - c| <= R. Partial volume: 200 falling linearly to 0 over the two
+// voxels around R (100 at R), as a scanner's point-spread blurs an edge.
+constexpr int kSize = 112;
+constexpr double kRadius = 50.0, kCentre = (kSize - 1) / 2.0;
+
+Volume sphere(bool partial_volume) {
+  Volume vol;
+  vol.dims = {kSize, kSize, kSize};
+  vol.name = partial_volume ? "partial-volume sphere" : "binary sphere";
+  vol.data.resize(vol.size());
+  for (int z = 0; z < kSize; ++z)
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const double d = std::sqrt(dot(V3{x - kCentre, y - kCentre, z - kCentre}, V3{x - kCentre, y - kCentre, z - kCentre}));
+        const double v = partial_volume ? std::clamp(100.0 * (kRadius + 1.0 - d), 0.0, 200.0) : (d <= kRadius ? 200.0 : 0.0);
+        vol.data[size_t(x) + size_t(kSize) * (y + size_t(kSize) * z)] = uint8_t(std::lround(v));
+      }
+  return vol;
+}
+
+struct Errors {
+  double mean = 0, p95 = 0;
+  size_t pixels = 0;
+};
+
+// An oblique view (azimuth 30, elevation 20 degrees), 2 pixels per voxel, three diffuse
+// lights 26.6 degrees off the view direction; normals recovered per pixel by solving the 3x3
+// system I_i = albedo * (n . L_i) and compared with the analytic normal over the inner 80 %
+// of the sphere's disc (there n . L_i > 0 for every light).
+Errors sphere_normal_error(const Volume& vol, RenderOptions options) {
+  const double az = 30 * kPi / 180, el = 20 * kPi / 180;
+  const V3 n{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
+  const V3 vup{0, 1, 0};
+  const V3 u = unit(cross(vup, n)), v = cross(n, u);
+  const int px = 240;
+  const double half = 60.0;  // window +-60 voxels over 240 pixels: 2 pixels per voxel
+
+  View view;
+  view.vrp = glm::dvec3(kCentre, kCentre, kCentre);
+  view.vpn = {n.x, n.y, n.z};
+  view.vup = {vup.x, vup.y, vup.z};
+  view.window = std::array<double, 4>{-half, half, -half, half};
+  view.viewport_w = view.viewport_h = px;
+
+  options.mode = Mode::FirstHit;
+  options.threshold = 100;
+  options.shade = true;
+  options.ka = 0;
+  options.kd = 1;
+  options.ks = 0;
+  options.light_set = true;
+
+  V3 lights[3];
+  std::vector<uint32_t> shots[3];
+  for (int i = 0; i < 3; ++i) {
+    const double phi = (90 + 120 * i) * kPi / 180;
+    lights[i] = unit(n + 0.5 * (std::cos(phi) * u + std::sin(phi) * v));
+    options.light = {lights[i].x, lights[i].y, lights[i].z};
+    const FrameConfig cfg = make_frame_config(vol, view, options);
+    shots[i] = render_frame(cfg, vol, 0).image.rgba;
+  }
+
+  // Inverse of the light matrix (rows L_i), by the adjugate.
+  const V3 c0 = cross(lights[1], lights[2]), c1 = cross(lights[2], lights[0]), c2 = cross(lights[0], lights[1]);
+  const double det = dot(lights[0], c0);
+
+  std::vector<double> err;
+  for (int y = 0; y < px; ++y)
+    for (int x = 0; x < px; ++x) {
+      const double pu = -half + (x + 0.5) * (2 * half) / px, pv = half - (y + 0.5) * (2 * half) / px;
+      const double r2 = pu * pu + pv * pv;
+      if (r2 > 0.8 * 0.8 * kRadius * kRadius) continue;
+      const V3 truth = (1.0 / kRadius) * (pu * u + pv * v + std::sqrt(kRadius * kRadius - r2) * n);
+      double in[3];
+      for (int i = 0; i < 3; ++i) in[i] = double(shots[i][size_t(y) * px + x] & 255);
+      const V3 g = (1.0 / det) * (in[0] * c0 + in[1] * c1 + in[2] * c2);
+      if (dot(g, g) == 0) {
+        err.push_back(90.0);
+        continue;
+      }
+      err.push_back(std::acos(std::clamp(dot(unit(g), truth), -1.0, 1.0)) * 180 / kPi);
+    }
+  Errors e;
+  e.pixels = err.size();
+  double sum = 0;
+  for (double a : err) sum += a;
+  e.mean = sum / double(err.size());
+  std::sort(err.begin(), err.end());
+  e.p95 = err[std::min(err.size() - 1, size_t(0.95 * double(err.size())))];
+  return e;
+}
+
+struct Case {
+  std::string name;
+  NormalMethod normals;
+  int smooth_k;
+  double smooth_deg;
+  double max_binary, max_partial;  // bounds on the mean error (degrees)
+};
+
+}  // namespace
+
+TEST_CASE("quality: sphere normals recovered from renders against the analytic normal", "[ref][image]") {
+  const Volume binary = sphere(false), partial = sphere(true);
+  // Bounds: the measured figures with a margin of about 10 %.
+  const std::vector<Case> cases = {
+      {"polygon", NormalMethod::Polygon, 0, 0, 14.0, 14.0},
+      {"polygon, --smooth 5,30", NormalMethod::Polygon, 5, 30, 10.0, 10.0},
+      {"gradient", NormalMethod::Gradient, 0, 0, 17.5, 4.0},
+      {"gradient, --smooth 3,30", NormalMethod::Gradient, 3, 30, 17.0, 3.0},
+  };
+  std::ostringstream table;
+  table << std::fixed << std::setprecision(1);
+  table << "| normals | binary sphere (mean, p95) | partial-volume sphere (mean, p95) |\n|---|---|---|\n";
+  for (const Case& c : cases) {
+    RenderOptions options;
+    options.normals = c.normals;
+    options.smooth_k = c.smooth_k;
+    options.smooth_thr = std::cos(c.smooth_deg * kPi / 180);
+    const Errors eb = sphere_normal_error(binary, options), ep = sphere_normal_error(partial, options);
+    table << "| " << c.name << " | " << eb.mean << " deg, " << eb.p95 << " deg | " << ep.mean << " deg, " << ep.p95 << " deg |\n";
+    CHECK(eb.pixels > 20000);  // the inner 80 % of a 200-pixel disc
+    CHECK(eb.mean < c.max_binary);
+    CHECK(ep.mean < c.max_partial);
+  }
+  WARN("sphere normal error, radius 50 voxels, 2 pixels per voxel, azimuth 30, elevation 20:\n" << table.str());
+}
