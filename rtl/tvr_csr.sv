@@ -2,7 +2,7 @@
 //   holding the frame configuration, the LUT write port, STATUS and the event counters.
 //   Register map: rtl/README.md and the Reg* localparams of tvr_pkg; the host side is
 //   ref/include/tvr/regmap.h (tvr::register_writes), the validation twin is
-//   tvr::FrameConfig::validate() (ref/src/frame_config.cpp) and tvr::config_error_code().
+//   tvr::FrameConfig::validate() (ref/src/host/frame_config.cpp) and tvr::config_error_code().
 //   - Config registers keep only their defined bits and are write-protected while BUSY (the
 //     write answers SLVERR and changes nothing). Each is held twice: in flip-flops, which drive
 //     cfg_o, and in a block RAM shadow (one 32-bit word per register), which the AXI read

@@ -1,5 +1,5 @@
 // tvr_normalize: a non-zero integer vector -> unit normal, Q1.14 (ref/README.md section 8,
-//   "Normalise"). Twin of tvr::normalize_q14 (ref/src/shade.cpp).
+//   "Normalise"). Twin of tvr::normalize_q14 (ref/src/model/shade.cpp).
 //   Shift all components by one amount so that 2^11 <= max|N_c| < 2^12; r = N.N; when
 //   r >= 2^24 halve once more (arithmetic) and recompute r; idx = clamp((r >> 15) - 128, 0, 383);
 //   n_c = (N_c * rsqrt_lut[idx] + 2^15) >> 16. The rsqrt LUT (384 x 20 bits) is written through

@@ -1,5 +1,5 @@
 // tvr_shade: the shading pipeline on the base-plane image (ref/README.md section 8).
-//   Twin of tvr::Shade (ref/include/tvr/shade.h, ref/src/shade.cpp).
+//   Twin of tvr::Shade (ref/include/tvr/shade.h, ref/src/model/shade.cpp).
 //   in -> tvr_shade_normal (line buffer 4 rows, polygon or gradient normals, tvr_normalize)
 //      -> tvr_shade_smooth (line buffer 8 rows, KxK smoothing, tvr_normalize; smooth_k = 0: wire)
 //      -> tvr_shade_phong  (Phong, spec LUT) -> out.

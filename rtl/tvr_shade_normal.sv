@@ -1,6 +1,6 @@
 // tvr_shade_normal: unit normals of the base-plane pixels, five-polygon or gradient
 //   (ref/README.md section 8, "Neighbours", "Five-polygon normal", "Gradient normal").
-//   Twin of tvr::Shade::normals (ref/src/shade.cpp).
+//   Twin of tvr::Shade::normals (ref/src/model/shade.cpp).
 //   in : base-plane pixels, raster order (bp_pixel_t)
 //   out: {pixel, n_k, n_b, n_a} (75 + 3*16 bits), raster order; n = 0 for a pixel without a hit
 //   Line buffer: a ring of 4 rows x 2^clog2(MaxBpW) pixels (one RAM, 1 write + 1 read port).

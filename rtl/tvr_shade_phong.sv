@@ -1,5 +1,5 @@
 // tvr_shade_phong: Phong lighting of one base-plane pixel with its unit normal
-//   (ref/README.md section 8, "Phong"). Twin of tvr::Shade::phong (ref/src/shade.cpp).
+//   (ref/README.md section 8, "Phong"). Twin of tvr::Shade::phong (ref/src/model/shade.cpp).
 //   in : {pixel (75 bits), n_k, n_b, n_a (Q1.14)}; out: the pixel with shaded r, g, b (alpha,
 //   depth, hit position unchanged); pixels without a hit pass unchanged.
 //   One shared 3-multiplier dot product (n.L, n.V, L.V in turn), the spec LUT (256 x 8, written

@@ -1,5 +1,5 @@
 // tvr_shade_smooth: KxK normal smoothing, K = 3 or 5 (ref/README.md section 8, "Smoothing").
-//   Twin of tvr::Shade::smooth (ref/src/shade.cpp).
+//   Twin of tvr::Shade::smooth (ref/src/model/shade.cpp).
 //   in/out: {pixel (75 bits), n_k, n_b, n_a (Q1.14, 16 bits each)}, raster order.
 //   For a pixel with a hit: sum n_q over the KxK pixels q with a hit and
 //   ((n_q . n_P) >> 14) >= smooth_thr, normalise the sum (tvr_normalize); a zero sum keeps n_P.

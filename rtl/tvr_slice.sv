@@ -1,5 +1,5 @@
 // tvr_slice: an oblique slice of the volume, nearest or trilinear (ref/README.md section 10).
-//   Twin of tvr::slice_image (ref/include/tvr/slice.h, ref/src/slice.cpp).
+//   Twin of tvr::slice_image (ref/include/tvr/slice.h, ref/src/model/slice.cpp).
 //   Walks the viewport with p = O + x*S + y*T per axis in 48-bit accumulators (exact for any
 //   int32 Q15.16 values), issues one tap per cycle (nearest: 1 tap of weight 2^24, trilinear:
 //   8 taps) to the P-bank memory client (bank (x+y+z) mod P, address of section 6); taps

@@ -1,5 +1,5 @@
 // tvr_warp: base-plane image -> viewport (ref/README.md section 9). Twin of tvr::warp_image
-//   (ref/include/tvr/warp.h, ref/src/warp.cpp).
+//   (ref/include/tvr/warp.h, ref/src/model/warp.cpp).
 //   Phase 1 (after start_i): accepts bp_w*bp_h base-plane pixels in raster order into a
 //   one-write, one-read RAM of MaxBpH rows of 2^clog2(MaxBpW) words of {depth16, rgba32}.
 //   Phase 2: walks the viewport (x, y) with u, v in 42-bit accumulators (exact for any int32

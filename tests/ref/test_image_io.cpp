@@ -1,4 +1,4 @@
-// Tests of image_io (ref/src/image_io.cpp): exact round trips of every image kind through PNG
+// Tests of image_io (ref/src/io/image_io.cpp): exact round trips of every image kind through PNG
 // (and TIFF), 16-bit planes, errors, and that no temporary file is left behind.
 #include <catch2/catch.hpp>
 

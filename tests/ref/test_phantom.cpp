@@ -1,4 +1,4 @@
-// Tests of make_phantom() (ref/src/phantom.cpp): known voxel counts and values of the analytic
+// Tests of make_phantom() (ref/src/io/phantom.cpp): known voxel counts and values of the analytic
 // phantoms, the Shepp-Logan structures, names and sizes, and loading through load_volume().
 #include <catch2/catch.hpp>
 

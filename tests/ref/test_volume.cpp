@@ -1,4 +1,4 @@
-// Tests of load_volume() (ref/src/volume_*.cpp): every reader on small files written here
+// Tests of load_volume() (ref/src/io/volume_*.cpp): every reader on small files written here
 // gives the same voxels, window/level, spacing, every error message, and the real volumes
 // fetched by scripts/fetch-data.sh.
 #include <zlib.h>

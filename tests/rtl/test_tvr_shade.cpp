@@ -1,4 +1,4 @@
-// Bench of rtl/tvr_shade.sv against tvr::Shade::run (ref/src/shade.cpp): first-hit base planes of
+// Bench of rtl/tvr_shade.sv against tvr::Shade::run (ref/src/model/shade.cpp): first-hit base planes of
 // a sphere phantom and of random volumes (hits from a straight scan along z), random height
 // fields with holes and depth jumps; polygon and gradient normals, smoothing off / 3 / 5,
 // anisotropic scales, random light and view; P-bank memory with random latency and ready,

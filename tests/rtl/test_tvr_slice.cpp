@@ -1,4 +1,4 @@
-// Bench of rtl/tvr_slice.sv against tvr::slice_image (ref/src/slice.cpp): random volumes, random
+// Bench of rtl/tvr_slice.sv against tvr::slice_image (ref/src/model/slice.cpp): random volumes, random
 // oblique planes (partly outside the volume), nearest and trilinear, a P-bank memory model with
 // random latency and ready, random back-pressure on the pixel stream; pixel-exact.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Bench of rtl/tvr_warp.sv against tvr::warp_image (ref/src/warp.cpp): random base-plane
+// Bench of rtl/tvr_warp.sv against tvr::warp_image (ref/src/model/warp.cpp): random base-plane
 // images and affine maps (rotation, scale, shear, out-of-range, extreme int32 coefficients),
 // nearest and bilinear, random back-pressure on the pixel stream; every viewport pixel,
 // sof/eol flags and done compared. Two builds: the default one (Vtvr_warp) and the
