@@ -80,6 +80,37 @@ TEST_CASE("cli: the parser fills the options", "[ref]") {
   CHECK(a.render.smooth_thr == Approx(std::cos(30 * M_PI / 180)));
 }
 
+// Expected frames worked by hand from the rule in view.h (azimuth turns F towards R = U x F).
+TEST_CASE("cli: --vup is the axis --azimuth/--elevation turn about", "[ref]") {
+  auto near = [](const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b) < 1e-12; };
+  struct Case {
+    std::vector<std::string> flags;
+    glm::dvec3 vpn, vup;
+  } cases[] = {
+      {{"--azimuth", "90", "--vup", "0,0,1"}, {0, 1, 0}, {0, 0, 1}},    // z up: F = +x, R = +y
+      {{"--azimuth", "0", "--vup", "0,0,1"}, {1, 0, 0}, {0, 0, 1}},
+      {{"--azimuth", "180", "--vup", "0,0,2"}, {-1, 0, 0}, {0, 0, 1}},  // |up| does not matter
+      {{"--elevation", "90", "--vup", "0,0,1"}, {0, 0, 1}, {-1, 0, 0}},
+      {{"--azimuth", "90", "--vup", "0,-1,0"}, {-1, 0, 0}, {0, -1, 0}},  // -y up: F = +z, R = -x
+      {{"--azimuth", "90", "--vup", "1,0,0"}, {0, 0, 1}, {1, 0, 0}},    // x up: F = +y, R = +z
+      {{"--azimuth", "90"}, {1, 0, 0}, {0, 1, 0}},                       // the default +y, as before
+      {{"--elevation", "30"}, {0, 0.5, std::sqrt(0.75)}, {0, std::sqrt(0.75), -0.5}},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args{"render", "--phantom", "box", "--out", "x.png"};
+    args.insert(args.end(), c.flags.begin(), c.flags.end());
+    const CliOptions o = parse(args);
+    INFO(args[5] << " " << args[6] << " vpn " << o.view.vpn.x << "," << o.view.vpn.y << "," << o.view.vpn.z << " vup "
+                 << o.view.vup.x << "," << o.view.vup.y << "," << o.view.vup.z);
+    CHECK(near(o.view.vpn, c.vpn));
+    CHECK(near(o.view.vup, c.vup));
+  }
+  // A tilted up axis: VPN stays perpendicular to it at elevation 0 and turns with azimuth.
+  const CliOptions t = parse({"render", "--phantom", "box", "--out", "x.png", "--azimuth", "37", "--vup", "0.2,1,0.3"});
+  CHECK(std::abs(glm::dot(t.view.vpn, glm::dvec3(0.2, 1, 0.3))) < 1e-12);
+  CHECK(glm::length(t.view.vpn) == Approx(1));
+}
+
 TEST_CASE("cli: extra flags of another program", "[ref]") {
   CliParser p("tvr-sim");
   int latency = 0;
@@ -103,7 +134,7 @@ TEST_CASE("cli: bad command lines are usage errors with clear messages", "[ref]"
       {{"render", "--phantom", "box", "--lanes", "3", "--out", "x.png"}, "--lanes: 3 is not 1, 2, 4 or 8"},
       {{"render", "--phantom", "box", "--vpn", "1,0", "--out", "x.png"}, "--vpn: '1,0' has 2 numbers, expected 3"},
       {{"render", "--phantom", "box", "--vpn", "0,0,0", "--out", "x.png"}, "--vpn: '0,0,0' is the zero vector"},
-      {{"render", "--phantom", "box", "--azimuth", "10", "--vpn", "1,0,0", "--out", "x.png"}, "--azimuth/--elevation and --vpn/--vup"},
+      {{"render", "--phantom", "box", "--azimuth", "10", "--vpn", "1,0,0", "--out", "x.png"}, "--azimuth/--elevation and --vpn both"},
       {{"render", "--phantom", "box", "--shading", "phong", "--mode", "mip", "--out", "x.png"}, "--shading phong needs a surface"},
       {{"render", "--phantom", "box", "--smooth", "3,20", "--out", "x.png"}, "--smooth needs --shading phong"},
       {{"render", "--phantom", "box", "--mode", "xray", "--out", "x.png"}, "--mode: 'xray' is not one of"},

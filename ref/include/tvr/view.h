@@ -22,8 +22,14 @@ struct View {
   int viewport_w = 256, viewport_h = 256;
 };
 
-// --azimuth/--elevation (degrees) as VPN and VUP: azimuth about +y from +z, elevation towards +y.
-void view_from_angles(double azimuth_deg, double elevation_deg, View& view);
+// --azimuth/--elevation (degrees) as VPN and VUP, turning about the up axis U = up/|up|
+// (--vup, default +y). The angle frame: c = the index of U's largest |component| (ties: the
+// lower), F = e_((c+1) mod 3) made perpendicular to U and normalised (the view at azimuth 0),
+// R = U x F. Then VPN = cos(el)(cos(az) F + sin(az) R) + sin(el) U, and VUP = the derivative
+// along elevation, cos(el) U - sin(el)(cos(az) F + sin(az) R). For U = +y: F = +z, R = +x
+// (azimuth about +y from +z, towards +x; elevation towards +y); for U = +z: F = +x, R = +y.
+// Throws tvr::Error if `up` is zero or not finite.
+void view_from_angles(double azimuth_deg, double elevation_deg, View& view, glm::dvec3 up = {0, 1, 0});
 
 enum class TemplateMethod { Calculus, Projections };
 

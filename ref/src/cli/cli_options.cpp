@@ -35,11 +35,11 @@ const Flag kFlags[] = {
     {"--downsample", "N", Scope::Any, "average N x N x N voxel blocks into one, 1..16 (small builds)"},
     {"--vrp", "x,y,z", Scope::Render, "view reference point, world (default: the volume centre)"},
     {"--vpn", "x,y,z", Scope::Render, "view-plane normal, towards the viewer (default 0,0,1)"},
-    {"--vup", "x,y,z", Scope::Render, "view-up vector (default 0,1,0)"},
+    {"--vup", "x,y,z", Scope::Render, "view-up vector (default 0,1,0); with --azimuth/--elevation the axis they turn about"},
     {"--window", "umin,umax,vmin,vmax", Scope::Render, "view-plane window, world units (default: fits the volume)"},
     {"--viewport", "WxH", Scope::Any, "output size, 1..1024 each (default 256x256)"},
-    {"--azimuth", "DEG", Scope::Render, "view direction about +y from +z (instead of --vpn/--vup)"},
-    {"--elevation", "DEG", Scope::Render, "view direction towards +y, -90..90"},
+    {"--azimuth", "DEG", Scope::Render, "view direction about the --vup axis (default +y, from +z towards +x; instead of --vpn)"},
+    {"--elevation", "DEG", Scope::Render, "view direction towards the --vup axis, -90..90"},
     {"--mode", "M", Scope::Render, "firsthit (default), average, mip, minip, composite"},
     {"--threshold", "V", Scope::Render, "firsthit: first voxel >= V hits, 0..255 (default 60)"},
     {"--opacity-limit", "F", Scope::Render, "composite: early termination at opacity F, 0..1 (1 = off, default 0.95)"},
@@ -362,12 +362,12 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
 
   // Conflicts.
   const bool angles = seen.count("--azimuth") || seen.count("--elevation");
-  if (angles && (seen.count("--vpn") || seen.count("--vup")))
-    throw UsageError("--azimuth/--elevation and --vpn/--vup both give the view direction: use one");
+  if (angles && seen.count("--vpn"))
+    throw UsageError("--azimuth/--elevation and --vpn both give the view direction: use one");
   if (angles) {
     const double az = seen.count("--azimuth") ? parse_real("--azimuth", seen["--azimuth"], -1e6, 1e6) : 0;
     const double el = seen.count("--elevation") ? parse_real("--elevation", seen["--elevation"], -90, 90) : 0;
-    view_from_angles(az, el, o.view);
+    view_from_angles(az, el, o.view, o.view.vup);  // --vup (default +y) is the axis they turn about
   }
   const Mode m = o.render.mode;
   if (o.render.shade && !is_surface(m))

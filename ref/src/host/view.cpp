@@ -62,11 +62,22 @@ LineParams line_params(double m, int nk, TemplateMethod method) {
 
 }  // namespace
 
-void view_from_angles(double azimuth_deg, double elevation_deg, View& view) {
+void view_from_angles(double azimuth_deg, double elevation_deg, View& view, glm::dvec3 up) {
+  const double up_len = glm::length(up);
+  if (!finite(up) || !(up_len > 0)) throw Error("view: the up axis of --azimuth/--elevation must be finite and non-zero");
+  const glm::dvec3 u = up / up_len;
+  int c = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(u[i]) > std::abs(u[c])) c = i;
+  glm::dvec3 f(0);
+  f[(c + 1) % 3] = 1;
+  f = glm::normalize(f - glm::dot(f, u) * u);  // never parallel to u: |u_c| is the largest
+  const glm::dvec3 r = glm::cross(u, f);
   const double az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
-  view.vpn = {std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
-  // The derivative along elevation: perpendicular to VPN, +y-ish, defined at the poles too.
-  view.vup = {-std::sin(az) * std::sin(el), std::cos(el), -std::cos(az) * std::sin(el)};
+  const glm::dvec3 around = std::cos(az) * f + std::sin(az) * r;
+  view.vpn = std::cos(el) * around + std::sin(el) * u;
+  // The derivative along elevation: perpendicular to VPN, towards U, defined at the poles too.
+  view.vup = std::cos(el) * u - std::sin(el) * around;
 }
 
 ViewBasis view_basis(const Volume& volume, const View& view) {
