@@ -8,7 +8,10 @@ TVR_SIM  = $(BUILD)/tb/tvr-sim
 ENGINE   = data/engine.256x256x110
 BRAIN    = data/brain.256x256x109
 
-.PHONY: all build deps data test test-fast lint sim wave synth gate demo bench help clean
+N       ?= 1000
+SEED    ?= $(shell date +%s)
+
+.PHONY: all build deps data test test-fast lint sim wave synth gate demo bench soak help clean
 
 all: build
 
@@ -23,6 +26,7 @@ help:
 	@echo "make gate       the Yosys gate netlist of a small core simulated against the RTL"
 	@echo "make demo       render the engine CT and the MRI head (PNG files in $(OUT)/), RTL check"
 	@echo "make bench      cycle counts and software wall times, as tables"
+	@echo "make soak       N random frames (default 1000, SEED: default the time) on the RTL against the reference"
 
 deps:
 	@scripts/setup-deps.sh
@@ -67,6 +71,12 @@ demo: data build
 
 bench: data build
 	@scripts/bench.sh $(BUILD)
+
+soak: data $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) --target tvr-soak -j $(JOBS)
+	@mkdir -p $(OUT)
+	bash -o pipefail -c '$(BUILD)/tb/tvr-soak --frames $(N) --seed $(SEED) | tee $(OUT)/soak.log'
+	@echo "soak: log in $(OUT)/soak.log"
 
 clean:
 	rm -rf $(BUILD)

@@ -30,7 +30,7 @@ set_property(GLOBAL PROPERTY TVR_SIM_AVAILABLE ON)
 set(TVR_MEM_ADDR_W 24)
 set(TVR_MAX_BP 512)
 
-add_library(tvr_sim STATIC sim.cpp sim_p4.cpp sim_p1.cpp mem_model.cpp)
+add_library(tvr_sim STATIC sim.cpp sim_p4.cpp sim_p1.cpp mem_model.cpp sim_flags.cpp)
 target_include_directories(tvr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvr_sim PUBLIC tvr_ref)
 target_compile_definitions(tvr_sim PUBLIC TVR_SIM_HAVE_P4 TVR_SIM_HAVE_P1 TVR_MEM_ADDR_W=${TVR_MEM_ADDR_W})
@@ -85,3 +85,8 @@ verilate(tvr_sim_lite
 add_executable(tvr-sim-lite tvr_sim.cpp)
 target_link_libraries(tvr-sim-lite PRIVATE tvr_sim_lite tvr_warnings)
 target_compile_definitions(tvr-sim-lite PRIVATE TVR_SIM_LANES=1 TVR_SIM_LITE=1)
+
+# The random soak (make soak): random frames through both builds, each against the reference.
+add_executable(tvr-soak tvr_soak.cpp)
+target_link_libraries(tvr-soak PRIVATE tvr_sim tvr_warnings)
+target_compile_definitions(tvr-soak PRIVATE TVR_SOAK_DATA_DIR="${TVR_DATA_DIR}")

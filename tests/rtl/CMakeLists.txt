@@ -43,5 +43,9 @@ target_compile_definitions(tvr_image_tests PRIVATE TVR_DATA_DIR="${TVR_DATA_DIR}
 catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900 LABELS image)
 catch_discover_tests(tvr_image_tests TEST_PREFIX "image/" TEST_SPEC "[slow]" PROPERTIES TIMEOUT 3600 LABELS slow)
 
+# A fixed-seed slice of the random soak (make soak runs the long campaign with fresh seeds).
+add_test(NAME soak/slice COMMAND tvr-soak --frames 400 --seed 1)
+set_tests_properties(soak/slice PROPERTIES LABELS rtl TIMEOUT 900)
+
 # The reduced core of the iCE40 board (no shading, no slices).
 include(${CMAKE_CURRENT_SOURCE_DIR}/units_lite.cmake)
