@@ -2,6 +2,7 @@
 // messages, outputs written only on success).
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,9 +39,10 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// Runs the tvr binary; a run longer than a minute is killed (exit code 124: a hang).
 Run tvr_run(const std::string& args) {
   const auto out = tmp_dir() / "stdout.txt", err = tmp_dir() / "stderr.txt";
-  const std::string cmd = std::string("'") + TVR_TVR_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const std::string cmd = std::string("timeout 60 '") + TVR_TVR_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int st = std::system(cmd.c_str());
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
 }
@@ -149,6 +151,9 @@ TEST_CASE("cli: bad command lines are usage errors with clear messages", "[ref]"
       {{"render", "--phantom", "box", "--out", "a.png", "--out", "b.png"}, "--out given twice"},
       {{"render", "--phantom", "box", "--mode", "composite", "--tf", "/nonexistent.tf", "--out", "x.png"}, "/nonexistent.tf"},
       {{"render", "--phantom", "box", "--tf", "gray", "--out", "x.png"}, "--tf applies to --mode composite only"},
+      {{"render", "--phantom", "box", "--vpn", "1,1,0", "--vup", "-2,-2,0", "--out", "x.png"}, "VUP is zero or parallel to VPN"},
+      {{"slice", "--phantom", "box", "--axes", "1,0,0,-3,0,0", "--out", "x.png"}, "the two directions are parallel"},
+      {{"render", "--phantom", "box", "--mode", "composite", "--tf", "/dev/zero", "--out", "x.png"}, "is not a regular file"},
   };
   for (const auto& [args, msg] : cases) {
     INFO(msg);
@@ -207,6 +212,32 @@ TEST_CASE("cli: the tvr binary's exit codes, messages and outputs", "[ref]") {
   r = tvr_run("render --phantom nosuch --out '" + out2 + "'");
   CHECK(r.code == 1);
   CHECK_FALSE(std::filesystem::exists(out2));
+
+  // A degenerate view or slice plane is a bad command line: exit 2.
+  r = tvr_run("render --phantom sphere:8 --vpn 0,0,1 --vup 0,0,5 --out '" + out2 + "'");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("VUP is zero or parallel to VPN"));
+  r = tvr_run("slice --phantom sphere:8 --axes 0,1,0,0,2,0 --out '" + out2 + "'");
+  CHECK(r.code == 2);
+
+  // --tf reads only a bounded regular file: /dev/zero, a FIFO (nobody writes it: an open
+  // without O_NONBLOCK would block forever) and a 2 MiB file are usage errors at once.
+  const std::string fifo = (tmp_dir() / "tf.fifo").string();
+  std::filesystem::remove(fifo);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string big = (tmp_dir() / "big.tf").string();
+  {
+    std::ofstream f(big);
+    for (int i = 0; i < (2 << 20) / 16; ++i) f << "# padding line.\n";
+  }
+  for (const std::string& tf : {std::string("/dev/zero"), fifo, big}) {
+    INFO(tf);
+    r = tvr_run("render --phantom sphere:8 --mode composite --tf '" + tf + "' --out '" + out2 + "'");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--tf: transfer function " + tf));
+  }
+  std::filesystem::remove(fifo);
+  std::filesystem::remove(big);
 
   r = tvr_run("--help");
   CHECK(r.code == 0);

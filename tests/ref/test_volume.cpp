@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numeric>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -411,9 +412,25 @@ TEST_CASE("volume: every bad input is a tvr::Error naming the file and the probl
     CHECK_THAT(error_of(d.file("big.5x4x3")), Contains("data larger than dims: expected 60 bytes, got 61 bytes"));
     write_file(d.file("bigz.mha"), "NDims = 3\nDimSize = 5 4 3\nElementType = MET_UCHAR\nCompressedData = True\nElementDataFile = LOCAL\n",
                deflate_bytes(big_v, false));
-    CHECK_THAT(error_of(d.file("bigz.mha")), Contains("data larger than dims: expected 60 bytes after decompression, got 61 bytes"));
+    CHECK_THAT(error_of(d.file("bigz.mha")), Contains("data larger than dims: expected 60 bytes after decompression, the stream holds more"));
     write_file(d.file("big.den"), den_file(5, 4, 3, big_v, false));
     CHECK_THAT(error_of(d.file("big.den")), Contains("data larger than dims"));
+  }
+  SECTION("a compressed payload is inflated no further than the header promised") {
+    // 64 MiB of zeros (64 KiB compressed) behind a 5x4x3 header: refused after 61 bytes.
+    const Bytes bomb = deflate_bytes(Bytes(64u << 20, 0), true);
+    write_file(d.file("bomb.nrrd"), nrrd_header("uchar", "gzip") + "\n", bomb);
+    CHECK_THAT(error_of(d.file("bomb.nrrd")), Contains("expected 60 bytes after decompression, the stream holds more"));
+    write_file(d.file("bomb.mha"), "NDims = 3\nDimSize = 5 4 3\nElementType = MET_UCHAR\nCompressedData = True\nElementDataFile = LOCAL\n",
+               deflate_bytes(Bytes(64u << 20, 0), false));
+    CHECK_THAT(error_of(d.file("bomb.mha")), Contains("the stream holds more"));
+  }
+  SECTION("a FIFO or a device is not a volume: refused before it is opened or read") {
+    REQUIRE(::mkfifo(d.file("fifo.5x4x3").c_str(), 0600) == 0);
+    CHECK_THAT(error_of(d.file("fifo.5x4x3")), Contains("is not a regular file"));
+    CHECK_THAT(error_of("/dev/zero", raw_options(5, 4, 3)), Contains("/dev/zero: is not a regular file"));
+    write_file(d.file("fifo.nhdr"), nrrd_header("uchar", "raw", "data file: fifo.5x4x3\n"));
+    CHECK_THAT(error_of(d.file("fifo.nhdr")), Contains("data file") && Contains("is not a regular file"));
   }
   SECTION("dims zero or above 256 per axis, checked before allocating") {
     write_file(d.file("zero.nrrd"), "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 5 0 3\nencoding: raw\n\n", v);

@@ -20,6 +20,9 @@ struct SliceOptions {
   bool trilinear = false;
 };
 
+// Throws tvr::Error when --axes (s then t) has a zero direction or two parallel ones.
+void check_slice_axes(const std::array<double, 6>& axes);
+
 // Throws tvr::Error on a degenerate plane (zero or parallel axes) or a bad viewport.
 FrameConfig make_slice_config(const Volume& vol, const SliceOptions& options, uint32_t lanes);
 Image slice_image(const FrameConfig& cfg, const Volume& vol);

@@ -16,6 +16,9 @@ using TransferFunction = std::array<uint32_t, 256>;
 
 // Parses the text format; `name` (a file name) is used in error messages.
 TransferFunction parse_tf(const std::string& text, const std::string& name);
+// A regular file of at most kMaxTfFileBytes (a FIFO, a device or a larger file is an error,
+// found before anything is read).
+constexpr size_t kMaxTfFileBytes = 1 << 20;
 TransferFunction load_tf(const std::string& path);
 bool is_tf_preset(const std::string& name);
 TransferFunction tf_preset(const std::string& name);

@@ -53,6 +53,10 @@ struct RenderOptions {
   bool bilinear = true;
 };
 
+// Throws tvr::Error unless VPN and VUP are finite and non-zero and VUP is not parallel to VPN
+// (the command line reports it as a usage error, make_frame_config as a view error).
+void check_view_directions(const glm::dvec3& vpn, const glm::dvec3& vup);
+
 // The view's frame: n = VPN/|VPN|, u = (VUP x n)/|VUP x n|, v = n x u; the VRP (default the
 // volume centre) and the window (default: the volume's projected bounding box, centred, widened
 // to the viewport's aspect ratio so pixels are square). Throws tvr::Error when degenerate.

@@ -369,6 +369,15 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
     const double el = seen.count("--elevation") ? parse_real("--elevation", seen["--elevation"], -90, 90) : 0;
     view_from_angles(az, el, o.view, o.view.vup);  // --vup (default +y) is the axis they turn about
   }
+  // A degenerate view or slice plane is a mistake in the command line (exit 2).
+  try {
+    if (!slice) check_view_directions(o.view.vpn, o.view.vup);
+    if (slice && o.slice.axes) check_slice_axes(*o.slice.axes);
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw UsageError(std::string(slice ? "--axes: " : "--vpn/--vup: ") + e.what());
+  }
   const Mode m = o.render.mode;
   if (o.render.shade && !is_surface(m))
     throw UsageError("--shading phong needs a surface: --mode firsthit or composite, not " + seen["--mode"]);

@@ -1,8 +1,13 @@
 // Transfer functions: the --tf text format and the built-in presets (see tf.h).
 #include "tvr/tf.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <sstream>
 
 #include "tvr/error.h"
@@ -90,11 +95,38 @@ TransferFunction parse_tf(const std::string& text, const std::string& name) {
 }
 
 TransferFunction load_tf(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error("transfer function " + path + ": cannot open the file");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_tf(s.str(), path);
+  const std::string what = "transfer function " + path;
+  // O_NONBLOCK: a FIFO cannot block the open; then only a regular file of bounded size is read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw Error(what + ": cannot open the file (" + std::strerror(errno) + ")");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw Error(what + ": is not a regular file");
+  }
+  if (uint64_t(st.st_size) > kMaxTfFileBytes) {
+    ::close(fd);
+    throw Error(what + ": " + std::to_string(st.st_size) + " bytes, more than a transfer function's " +
+                std::to_string(kMaxTfFileBytes));
+  }
+  // Read at most one byte more than the limit, so a file that grows meanwhile is caught too.
+  std::string text(kMaxTfFileBytes + 1, '\0');
+  size_t have = 0;
+  for (;;) {
+    const ssize_t n = ::read(fd, text.data() + have, text.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      throw Error(what + ": read error (" + std::strerror(e) + ")");
+    }
+    if (n == 0 || (have += size_t(n)) == text.size()) break;
+  }
+  ::close(fd);
+  if (have > kMaxTfFileBytes)
+    throw Error(what + ": more than a transfer function's " + std::to_string(kMaxTfFileBytes) + " bytes");
+  text.resize(have);
+  return parse_tf(text, path);
 }
 
 std::vector<std::string> tf_preset_names() { return {"gray", "ct-bone", "mri"}; }

@@ -80,19 +80,24 @@ void view_from_angles(double azimuth_deg, double elevation_deg, View& view, glm:
   view.vup = std::cos(el) * u - std::sin(el) * around;
 }
 
+void check_view_directions(const glm::dvec3& vpn, const glm::dvec3& vup) {
+  if (!finite(vpn) || !finite(vup)) throw Error("view: VPN and VUP must be finite");
+  const double len = glm::length(vpn);
+  if (!(len > 0)) throw Error("view: VPN is the zero vector");
+  const double vup_len = glm::length(vup);
+  if (!(vup_len > 0) || glm::length(glm::cross(vup, vpn / len)) < 1e-9 * vup_len)
+    throw Error("view: VUP is zero or parallel to VPN");
+}
+
 ViewBasis view_basis(const Volume& volume, const View& view) {
   check_volume(volume);
   if (view.viewport_w < 1 || view.viewport_w > 1024 || view.viewport_h < 1 || view.viewport_h > 1024)
     throw Error("view: viewport " + std::to_string(view.viewport_w) + "x" + std::to_string(view.viewport_h) +
                 " is outside 1x1 .. 1024x1024");
-  if (!finite(view.vpn) || !finite(view.vup)) throw Error("view: VPN and VUP must be finite");
-  const double len = glm::length(view.vpn);
-  if (!(len > 0)) throw Error("view: VPN is the zero vector");
+  check_view_directions(view.vpn, view.vup);
   ViewBasis vb;
-  vb.n = view.vpn / len;
+  vb.n = view.vpn / glm::length(view.vpn);
   const glm::dvec3 c = glm::cross(view.vup, vb.n);
-  const double vup_len = glm::length(view.vup);
-  if (!(vup_len > 0) || glm::length(c) < 1e-9 * vup_len) throw Error("view: VUP is zero or parallel to VPN");
   vb.u = c / glm::length(c);
   vb.v = glm::cross(vb.n, vb.u);
 

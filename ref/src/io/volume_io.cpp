@@ -2,6 +2,9 @@
 // (--dims/--type, or the NAME.XxYxZ naming), then maps the samples to 8 bits by window/level.
 // Also the helpers the format readers share (checked sizes, payload reading, zlib).
 // Twin: none; the result is what the testbench loads into the core's voxel memory.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -63,14 +66,24 @@ uint64_t file_size(const std::string& path, const std::string& what) {
   auto st = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(st)) throw Error(what + ": no such file");
   if (std::filesystem::is_directory(st)) throw Error(what + ": is a directory, not a volume file");
+  // A FIFO would block and a device may never end: only regular files are volumes.
+  if (!std::filesystem::is_regular_file(st)) throw Error(what + ": is not a regular file (a FIFO, device or socket)");
   uint64_t size = std::filesystem::file_size(path, ec);
   if (ec) throw Error(what + ": cannot read its size (" + ec.message() + ")");
   return size;
 }
 
 std::ifstream open_binary(const std::string& path, const std::string& what) {
+  // The reason comes from open(2), which sets errno when it fails; an ifstream need not.
+  // O_NONBLOCK: a FIFO put in place of the file cannot block the open.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw Error(what + ": cannot open (" + std::strerror(errno) + ")");
+  struct stat st {};
+  const bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  ::close(fd);
+  if (!regular) throw Error(what + ": is not a regular file (a FIFO, device or socket)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(what + ": cannot open (" + std::strerror(errno) + ")");
+  if (!in) throw Error(what + ": cannot open");
   return in;
 }
 
@@ -102,7 +115,9 @@ static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, 
       zs.next_in = chunk.data();
       zs.avail_in = uInt(n);
     }
-    // Skipped bytes and anything past `expected` go to scratch, only to be counted.
+    // Skipped bytes go to scratch; one byte past `expected` is enough to refuse the stream
+    // (a small file may inflate to gigabytes: never inflate more than the header promised).
+    if (total > skip + expected) break;
     if (total < skip) {
       zs.next_out = scratch.data();
       zs.avail_out = uInt(std::min<uint64_t>(skip - total, scratch.size()));
@@ -111,7 +126,7 @@ static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, 
       zs.avail_out = uInt(std::min<uint64_t>(skip + expected - total, 1u << 30));
     } else {
       zs.next_out = scratch.data();
-      zs.avail_out = uInt(scratch.size());
+      zs.avail_out = 1;
     }
     uInt before = zs.avail_out;
     ret = inflate(&zs, Z_NO_FLUSH);
@@ -129,15 +144,15 @@ static std::vector<uint8_t> inflate_payload(std::ifstream& in, uint64_t offset, 
   }
   inflateEnd(&zs);
   const uint64_t want = skip + expected;
+  if (total > want)
+    throw Error(what + ": data larger than dims: expected " + count_bytes(want) +
+                " after decompression, the stream holds more");
   if (!done)
     throw Error(what + ": truncated gzip/zlib stream: expected " + count_bytes(want) +
                 " after decompression, the stream ends after " + count_bytes(total));
   if (total < want)
     throw Error(what + ": truncated data: expected " + count_bytes(want) + " after decompression, got " +
                 count_bytes(total));
-  if (total > want)
-    throw Error(what + ": data larger than dims: expected " + count_bytes(want) +
-                " after decompression, got " + count_bytes(total));
   return out;
 }
 

@@ -26,6 +26,15 @@ glm::dvec3 arr(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 }  // namespace
 
+void check_slice_axes(const std::array<double, 6>& axes) {
+  const glm::dvec3 s_dir(axes[0], axes[1], axes[2]), t_dir(axes[3], axes[4], axes[5]);
+  const double ls = glm::length(s_dir), lt = glm::length(t_dir);
+  if (!(ls > 1e-12) || !std::isfinite(ls)) throw Error("slice: --axes: the first direction is zero");
+  if (!(lt > 1e-12) || !std::isfinite(lt)) throw Error("slice: --axes: the second direction is zero");
+  const glm::dvec3 su = s_dir / ls;
+  if (!(glm::length(t_dir - glm::dot(t_dir, su) * su) > 1e-9 * lt)) throw Error("slice: --axes: the two directions are parallel");
+}
+
 FrameConfig make_slice_config(const Volume& vol, const SliceOptions& options, uint32_t lanes) {
   for (int c = 0; c < 3; ++c) {
     if (vol.dims[c] < 1 || vol.dims[c] > kMaxDim)
@@ -51,6 +60,7 @@ FrameConfig make_slice_config(const Volume& vol, const SliceOptions& options, ui
     s_dir = {ax[0], ax[1], ax[2]};
     t_dir = {ax[3], ax[4], ax[5]};
     fixed = -1;
+    check_slice_axes(ax);
   } else if (preset == "axial") {
     s_dir = {1, 0, 0}, t_dir = {0, 1, 0}, fixed = 2;
   } else if (preset == "coronal") {
@@ -62,12 +72,8 @@ FrameConfig make_slice_config(const Volume& vol, const SliceOptions& options, ui
   }
 
   // Gram-Schmidt in world space.
-  const double ls = glm::length(s_dir), lt = glm::length(t_dir);
-  if (!(ls > 1e-12) || !std::isfinite(ls)) throw Error("slice: --axes: the first direction is zero");
-  if (!(lt > 1e-12) || !std::isfinite(lt)) throw Error("slice: --axes: the second direction is zero");
-  const glm::dvec3 su = s_dir / ls;
+  const glm::dvec3 su = s_dir / glm::length(s_dir);
   glm::dvec3 tu = t_dir - glm::dot(t_dir, su) * su;
-  if (!(glm::length(tu) > 1e-9 * lt)) throw Error("slice: --axes: the two directions are parallel");
   tu /= glm::length(tu);
   const glm::dvec3 nrm = glm::cross(su, tu);
 
