@@ -27,6 +27,7 @@ include(CTest)
 include(Catch)
 
 add_subdirectory(ref)
+add_subdirectory(bench)
 if(TVR_BUILD_RTL)
   find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
   add_subdirectory(tb)

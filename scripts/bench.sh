@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # make bench: the numbers behind the README's performance tables.
-#   1. software renderer: ms per 512x512 frame, 1 and 2 threads, every mode (tvr --stats);
+#   1. software renderer: ms per 512x512 frame, 1 and 2 threads, every mode (tvr --stats over
+#      --frames), the fast path and the stage model; then tvr beside VolPack (bench/volpack_bench)
+#      on the composite + Phong frame of the same run, as a Markdown table;
 #   2. RTL: cycles per frame and samples per cycle from simulation (tvr-sim, tvr-sim-p1),
 #      engine and brain, P = 1 and 4, leaping on and off; simulation speed in cycles/s;
 #   3. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
 #      projection it has (no compositing), 32x32, nearest warp, no leaping (it has no sample
 #      counter: cycles only).
-# Writes BUILD/bench/software.txt, BUILD/bench/rtl.txt, BUILD/bench/lite.txt and
+# Writes BUILD/bench/software.txt, BUILD/bench/volpack.txt, BUILD/bench/rtl.txt, BUILD/bench/lite.txt and
 # BUILD/bench/cycles.txt (the engine frames' cycles, read by make synth for frames per second:
 # "engine" for the full core, "engine/12" for the reduced one).
-#   scripts/bench.sh [BUILD_DIR]      BENCH_QUICK=1: the RTL table for the engine only
+#   scripts/bench.sh [BUILD_DIR]      BENCH_QUICK=1: the RTL table for the engine only;
+#                                     BENCH_SOFTWARE_ONLY=1: the software tables only
 set -euo pipefail
 build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,25 +37,74 @@ mode_args() {  # name -> tvr flags
   esac
 }
 
-echo "== software renderer (tvr), 512x512, engine CT, ms per frame (best of 3) =="
+# ms per frame of one tvr process rendering FRAMES views of one frame (azimuth step 0): the
+# best and the median over the frames after the first (the volume prepared); "first" is the
+# first frame's time, preparation included. Prints "best median first".
+FRAMES=${BENCH_FRAMES:-8}
+tvr_ms() {  # tvr render flags...
+  local times first rest
+  times=$("$tvr" render "$engine" "${view_engine[@]}" --viewport 512x512 --frames "$FRAMES" --azimuth-step 0 \
+            --out "$tmp/f-%03d.png" --stats "$@" | awk '$1 == "time" {print $2}')
+  first=$(head -n 1 <<<"$times")
+  rest=$(tail -n +2 <<<"$times" | sort -g)
+  awk -v first="$first" '{v[NR] = $1} END {printf "%s %s %s\n", v[1], v[int((NR + 1) / 2)], first}' <<<"$rest"
+}
+
+echo "== software renderer (tvr), 512x512, engine CT, ms per frame (best of $((FRAMES - 1)) frames after the first) =="
 {
-  printf "%-16s %12s %12s\n" mode "1 thread" "2 threads"
+  printf "%-16s %12s %12s %12s\n" mode "1 thread" "2 threads" "model, 1 thr"
   for m in firsthit firsthit-phong average mip minip composite; do
-    row=$(printf "%-16s" "$m")
-    for t in 1 2; do
-      best=""
-      for rep in 1 2 3; do
-        # shellcheck disable=SC2046
-        ms=$("$tvr" render "$engine" "${view_engine[@]}" --viewport 512x512 $(mode_args "$m") \
-               --threads "$t" --out "$tmp/x.png" --stats | awk '$1 == "time" {print $2}')
-        if [ -z "$best" ] || awk "BEGIN{exit !($ms < $best)}"; then best=$ms; fi
-      done
-      row="$row $(printf "%12s" "$best")"
-    done
-    echo "$row"
+    # shellcheck disable=SC2046
+    read -r b1 _ _ <<<"$(tvr_ms $(mode_args "$m") --threads 1)"
+    # shellcheck disable=SC2046
+    read -r b2 _ _ <<<"$(tvr_ms $(mode_args "$m") --threads 2)"
+    # shellcheck disable=SC2046
+    read -r bm _ _ <<<"$(tvr_ms $(mode_args "$m") --threads 1 --engine model)"
+    printf "%-16s %12s %12s %12s\n" "$m" "$b1" "$b2" "$bm"
   done
 } | tee "$dir/software.txt"
 
+echo
+vp="$build/bench/volpack_bench"
+echo "== tvr and VolPack in the same run: engine CT, azimuth 40, elevation 25, 512x512, ms per frame =="
+if [ -x "$vp" ]; then
+  {
+    vp_log=$("$vp" "$engine" 256 256 110 --size 512 --azimuth 40 --elevation 25 --frames 10 --out-prefix "$tmp/vp")
+    vp_oct=$(awk '$2 == "octree" {printf "%s (%s)", $4, $5}' <<<"$vp_log")
+    vp_cls=$(awk '$2 == "classified" {printf "%s (%s)", $4, $5}' <<<"$vp_log")
+    echo "best (median) of the frames after the first; tvr: $FRAMES frames of one process (prepared volume"
+    echo "reused), the first frame with its preparation apart; VolPack: 10 frames after a warm-up, its"
+    echo "preparation (normals, octree or classification) not counted; VolPack renders on one core."
+    echo
+    echo "| frame | tvr, 1 thread | tvr, 2 threads | tvr first frame, 1 thread | stage model, 1 thread | VolPack octree, 1 core | VolPack pre-classified |"
+    echo "|---|---|---|---|---|---|---|"
+    for m in composite-phong firsthit-phong mip; do
+      case "$m" in
+        composite-phong) flags="--mode composite --tf ct-bone --shading phong"; label="composite \`--tf ct-bone --shading phong\`" ;;
+        firsthit-phong) flags="--mode firsthit --threshold 80 --shading phong"; label="first hit \`--threshold 80 --shading phong\`" ;;
+        mip) flags="--mode mip"; label="MIP" ;;
+      esac
+      # shellcheck disable=SC2086
+      read -r b1 m1 f1 <<<"$(tvr_ms $flags --threads 1)"
+      # shellcheck disable=SC2086
+      read -r b2 m2 _ <<<"$(tvr_ms $flags --threads 2)"
+      # shellcheck disable=SC2086
+      read -r bm mm _ <<<"$(tvr_ms $flags --threads 1 --engine model)"
+      v1=""; v2=""
+      if [ "$m" = composite-phong ]; then v1=$vp_oct; v2=$vp_cls; fi
+      echo "| $label | $b1 ($m1) | $b2 ($m2) | $f1 | $bm ($mm) | $v1 | $v2 |"
+    done
+    echo
+    echo "VolPack preparation: $(awk '{printf "%s %s ms; ", $2, $7}' <<<"$vp_log")load average $(cut -d' ' -f1-3 /proc/loadavg)"
+  } | tee "$dir/volpack.txt"
+else
+  echo "(volpack_bench not built: scripts/setup-deps.sh installs libvolpack1-dev; then re-run cmake)" | tee "$dir/volpack.txt"
+fi
+
+if [ "${BENCH_SOFTWARE_ONLY:-0}" = 1 ]; then
+  echo "bench: tables in $dir/software.txt and $dir/volpack.txt"
+  exit 0
+fi
 echo
 echo "== RTL (tvr-sim), 256x256 viewport, memory latency 0 =="
 sim_row() {  # dataset file view-array-name mode P leap
@@ -112,4 +164,4 @@ echo "== RTL, the iCE40 board's core (tvr-sim-lite): engine CT / 12 (22x22x10), 
 } | tee "$dir/lite.txt"
 mv "$dir/cycles.txt.new" "$dir/cycles.txt"
 echo
-echo "bench: tables in $dir/software.txt, $dir/rtl.txt and $dir/lite.txt; engine cycles for make synth in $dir/cycles.txt"
+echo "bench: tables in $dir/software.txt, $dir/volpack.txt, $dir/rtl.txt and $dir/lite.txt; engine cycles for make synth in $dir/cycles.txt"

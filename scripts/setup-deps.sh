@@ -18,7 +18,8 @@ for arg in "$@"; do
 done
 
 debs=(build-essential cmake pkg-config verilator libopenimageio-dev openimageio-tools
-      libglm-dev catch2 zlib1g-dev ca-certificates yosys python3 python3-pip)
+      libglm-dev catch2 zlib1g-dev ca-certificates yosys python3 python3-pip
+      libvolpack1-dev)  # libvolpack1-dev: the VolPack renderer make bench compares against
 if [ "$want_synth" = 1 ]; then
   debs+=(nextpnr-ice40 fpga-icestorm gtkwave)
 fi

@@ -1,10 +1,18 @@
 // tvr: the command line of the reference renderer. `tvr render SOURCE [flags]` renders a
 // frame exactly as the core does; `tvr slice SOURCE [flags]` extracts a slice. Flags and exit
 // codes: ref/README.md, "Usage". Twin: tb/tvr_sim.cpp (the same command line on the RTL).
+// Renders with FastRenderer unless --engine model; --frames N renders a turntable with the
+// prepared volume reused.
+#include <unistd.h>
+
+#include <cctype>
 #include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
+#include <memory>
 
 #include "tvr/cli_options.h"
+#include "tvr/fast_renderer.h"
 #include "tvr/ideal.h"
 #include "tvr/image_io.h"
 #include "tvr/renderer.h"
@@ -18,27 +26,65 @@ tvr::ImageKind color_kind(const tvr::FrameConfig& cfg) {
   return cfg.mode == tvr::Mode::Composite ? tvr::ImageKind::Rgba8 : tvr::ImageKind::Rgb8;
 }
 
-int run(int argc, char** argv) {
-  tvr::CliParser parser("tvr");
-  const tvr::CliOptions o = parser.parse(argc, argv);
-  if (o.help) {
-    std::cout << parser.usage();
-    return 0;
+// Options only tvr has (tvr-sim renders on the RTL and compares with the stage model).
+struct TvrOptions {
+  bool fast = true;       // --engine fast|model
+  bool psnr = false;      // --psnr
+  int frames = 1;         // --frames N
+  double azimuth_step = 0;  // --azimuth-step DEG
+};
+
+// PATTERN with one printf-style integer conversion (%d, %03d, ...) filled with n; a name
+// without one is used as it is.
+std::string frame_name(const std::string& pattern, int n) {
+  const size_t p = pattern.find('%');
+  if (p == std::string::npos) return pattern;
+  size_t q = p + 1;
+  while (q < pattern.size() && (std::isdigit(static_cast<unsigned char>(pattern[q])) != 0)) ++q;
+  char buf[32];
+  const std::string spec = pattern.substr(p, q - p) + "d";
+  std::snprintf(buf, sizeof buf, spec.c_str(), n);
+  return pattern.substr(0, p) + buf + pattern.substr(q + 1);
+}
+
+// A --frames pattern must have exactly one %d conversion (flags: a 0 and a width only).
+void check_pattern(const std::string& flag, const std::string& pattern, int frames) {
+  if (pattern.empty()) return;
+  const size_t p = pattern.find('%');
+  if (p == std::string::npos) {
+    if (frames > 1) throw tvr::UsageError(flag + " '" + pattern + "' names one file for " + std::to_string(frames) +
+                                          " frames: give a pattern such as frame-%03d.png");
+    return;
   }
-  const tvr::Volume vol = tvr::load_source(o);
-  const tvr::FrameConfig cfg = tvr::make_config(o, vol);
-  const tvr::FrameResult res = tvr::render_frame(cfg, vol, o.threads);
+  size_t q = p + 1;
+  while (q < pattern.size() && q - p <= 3 && (std::isdigit(static_cast<unsigned char>(pattern[q])) != 0)) ++q;
+  if (q >= pattern.size() || pattern[q] != 'd' || pattern.find('%', q) != std::string::npos)
+    throw tvr::UsageError(flag + " '" + pattern + "': the frame number must be one %d (e.g. %03d), and no other %");
+}
 
-  double psnr = 0;
-  if (o.stats && cfg.op == tvr::Op::Render) psnr = tvr::psnr(res.image, tvr::ideal_render(vol, o.view, o.render));
+// The view of frame n of a turntable: the azimuth advanced by n steps, about the --vup axis.
+tvr::View frame_view(const tvr::CliOptions& o, double step, int n) {
+  tvr::View v = o.view;
+  if (n == 0 || step == 0) return v;
+  if (o.angles) {
+    tvr::view_from_angles((*o.angles)[0] + step * n, (*o.angles)[1], v, o.angles_axis);
+    return v;
+  }
+  const glm::dmat3 r = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(step * n), glm::normalize(o.view.vup)));
+  v.vpn = r * v.vpn;
+  v.vup = r * v.vup;
+  return v;
+}
 
-  if (!o.out.empty()) tvr::write_image(o.out, res.image, color_kind(cfg));
-  if (!o.depth_out.empty()) tvr::write_image(o.depth_out, res.image, tvr::ImageKind::Depth16);
+void write_outputs(const tvr::CliOptions& o, const tvr::FrameConfig& cfg, const tvr::FrameResult& res, int n) {
+  if (!o.out.empty()) tvr::write_image(frame_name(o.out, n), res.image, color_kind(cfg));
+  if (!o.depth_out.empty()) tvr::write_image(frame_name(o.depth_out, n), res.image, tvr::ImageKind::Depth16);
   if (!o.base_plane_out.empty()) {
+    const std::string name = frame_name(o.base_plane_out, n);
     if (cfg.mode == tvr::Mode::Average) {
       std::vector<uint16_t> mean(res.bp.px.size());
       for (size_t i = 0; i < mean.size(); ++i) mean[i] = res.bp.px[i].mean88;
-      tvr::write_gray16(o.base_plane_out, res.bp.w, res.bp.h, mean);
+      tvr::write_gray16(name, res.bp.w, res.bp.h, mean);
     } else {
       tvr::Image bp;
       bp.w = res.bp.w;
@@ -47,24 +93,72 @@ int run(int argc, char** argv) {
         bp.rgba.push_back(p.rgba);
         bp.depth.push_back(p.depth);
       }
-      tvr::write_image(o.base_plane_out, bp, color_kind(cfg));
+      tvr::write_image(name, bp, color_kind(cfg));
     }
   }
+}
 
-  if (o.stats) {
-    const tvr::FrameStats& s = res.stats;
-    std::printf("image          %dx%d\n", res.image.w, res.image.h);
-    if (cfg.op == tvr::Op::Render) {
-      std::printf("base plane     %ux%u, P = %u, k axis %c%s\n", cfg.bp_w, cfg.bp_h, cfg.lanes, "xyz"[cfg.k_axis],
-                  cfg.k_dir ? " (descending)" : "");
-      std::printf("bundles        %llu (%llu ended early)\n", (unsigned long long)s.bundles, (unsigned long long)s.early_term);
-      std::printf("samples        %llu\n", (unsigned long long)s.samples);
-      std::printf("bricks leaped  %llu (%llu steps)\n", (unsigned long long)s.leaps, (unsigned long long)s.leap_steps);
-      std::printf("voxels visited %llu of %zu\n", (unsigned long long)s.voxels_visited, vol.size());
-    }
-    std::printf("time           %.2f ms\n", s.ms);
-    if (cfg.op == tvr::Op::Render) std::printf("psnr vs ideal  %.2f dB\n", psnr);
+void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const tvr::Volume& vol, double prepare_ms) {
+  const tvr::FrameStats& s = res.stats;
+  std::printf("image          %dx%d\n", res.image.w, res.image.h);
+  if (cfg.op == tvr::Op::Render) {
+    std::printf("base plane     %ux%u, P = %u, k axis %c%s\n", cfg.bp_w, cfg.bp_h, cfg.lanes, "xyz"[cfg.k_axis],
+                cfg.k_dir ? " (descending)" : "");
+    std::printf("bundles        %llu (%llu ended early)\n", (unsigned long long)s.bundles, (unsigned long long)s.early_term);
+    std::printf("samples        %llu\n", (unsigned long long)s.samples);
+    std::printf("bricks leaped  %llu (%llu steps)\n", (unsigned long long)s.leaps, (unsigned long long)s.leap_steps);
+    std::printf("voxels visited %llu of %zu\n", (unsigned long long)s.voxels_visited, vol.size());
   }
+  std::printf("time           %.2f ms\n", s.ms);
+  if (prepare_ms > 0) std::printf("prepare        %.2f ms (in the time above: brick map, volume layout)\n", prepare_ms);
+}
+
+int run(int argc, char** argv) {
+  tvr::CliParser parser("tvr");
+  TvrOptions t;
+  parser.add_option("--engine", "fast|model", "render with the fast path (default) or the stage model", [&t](const std::string& v) {
+    if (v != "fast" && v != "model") throw tvr::UsageError("--engine '" + v + "' is not fast or model");
+    t.fast = v == "fast";
+  });
+  parser.add_switch("--psnr", "with --stats: also the PSNR against the float ideal render (seconds)", [&t] { t.psnr = true; });
+  parser.add_option("--frames", "N", "render N views, the azimuth advanced by --azimuth-step each (--out frame-%03d.png)",
+                    [&t](const std::string& v) { t.frames = int(tvr::parse_int("--frames", v, 1, 100000)); });
+  parser.add_option("--azimuth-step", "DEG", "azimuth step between --frames views (default 0)",
+                    [&t](const std::string& v) { t.azimuth_step = tvr::parse_real("--azimuth-step", v, -360, 360); });
+  const tvr::CliOptions o = parser.parse(argc, argv);
+  if (o.help) {
+    std::cout << parser.usage();
+    return 0;
+  }
+  check_pattern("--out", o.out, t.frames);
+  check_pattern("--depth-out", o.depth_out, t.frames);
+  check_pattern("--base-plane-out", o.base_plane_out, t.frames);
+  if (t.frames > 1 && o.command == "slice") throw tvr::UsageError("--frames applies to render, not slice");
+  if (t.psnr && !o.stats) throw tvr::UsageError("--psnr is a --stats line: give --stats too");
+
+  const tvr::Volume vol = tvr::load_source(o);
+  std::unique_ptr<tvr::FastRenderer> fast;
+  if (t.fast) fast = std::make_unique<tvr::FastRenderer>(vol, o.threads);
+  const bool progress = t.frames > 1 && isatty(STDERR_FILENO) != 0;
+  double prepared_ms = 0;
+  for (int n = 0; n < t.frames; ++n) {
+    tvr::CliOptions on = o;
+    on.view = frame_view(o, t.azimuth_step, n);
+    const tvr::FrameConfig cfg = tvr::make_config(on, vol);
+    const tvr::FrameResult res = fast ? fast->render(cfg) : tvr::render_frame(cfg, vol, o.threads);
+    const double prepare_ms = fast ? fast->prepare_ms() - prepared_ms : 0;
+    prepared_ms += prepare_ms;
+    write_outputs(o, cfg, res, n);
+    if (o.stats) {
+      if (t.frames > 1) std::printf("frame          %d of %d, azimuth step %g\n", n, t.frames, t.azimuth_step * n);
+      print_stats(cfg, res, vol, prepare_ms);
+      if (t.psnr && cfg.op == tvr::Op::Render)
+        std::printf("psnr vs ideal  %.2f dB\n", tvr::psnr(res.image, tvr::ideal_render(vol, on.view, o.render)));
+      std::fflush(stdout);
+    }
+    if (progress) std::fprintf(stderr, "\rtvr: frame %d of %d", n + 1, t.frames);
+  }
+  if (progress) std::fprintf(stderr, "\n");
   return 0;
 }
 

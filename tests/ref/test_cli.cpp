@@ -182,10 +182,37 @@ TEST_CASE("cli: the tvr binary's exit codes, messages and outputs", "[ref]") {
   const std::string out = (tmp_dir() / "frame.png").string();
   std::filesystem::remove(out);
 
-  Run r = tvr_run("render --phantom sphere:24 --viewport 40x30 --azimuth 20 --elevation 10 --out '" + out + "' --stats");
+  Run r = tvr_run("render --phantom sphere:24 --viewport 40x30 --azimuth 20 --elevation 10 --out '" + out + "' --stats --psnr");
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("samples") && Catch::Contains("bricks leaped") && Catch::Contains("voxels visited") &&
                         Catch::Contains("psnr"));
+  r = tvr_run("render --phantom sphere:24 --viewport 40x30 --out '" + out + "' --stats");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("time") && !Catch::Contains("psnr"));
+  r = tvr_run("render --phantom sphere:24 --out '" + out + "' --psnr");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--psnr is a --stats line"));
+  r = tvr_run("render --phantom sphere:24 --engine slow --out '" + out + "'");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--engine 'slow' is not fast or model"));
+  r = tvr_run("render --phantom sphere:24 --frames 3 --out '" + out + "'");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("names one file for 3 frames"));
+  r = tvr_run("render --phantom sphere:24 --frames 3 --out '" + (tmp_dir() / "f-%03d-%d.png").string() + "'");
+  CHECK(r.code == 2);
+
+  // A turntable: frame n is the single render at azimuth 20 + 30 n, with the model engine too.
+  const std::string pattern = (tmp_dir() / "turn-%03d.png").string(), single = (tmp_dir() / "single.png").string();
+  r = tvr_run("render --phantom sphere:24 --viewport 40x30 --azimuth 20 --elevation 10 --frames 3 --azimuth-step 30 --out '" +
+              pattern + "' --stats");
+  CHECK(r.code == 0);
+  size_t time_lines = 0;
+  for (size_t p = r.out.find("\ntime "); p != std::string::npos; p = r.out.find("\ntime ", p + 1)) ++time_lines;
+  CHECK(time_lines == 3);
+  r = tvr_run("render --phantom sphere:24 --viewport 40x30 --azimuth 80 --elevation 10 --engine model --out '" + single + "'");
+  CHECK(r.code == 0);
+  REQUIRE(std::filesystem::exists((tmp_dir() / "turn-002.png").string()));
+  CHECK(read_image((tmp_dir() / "turn-002.png").string()).rgba == read_image(single).rgba);
   REQUIRE(std::filesystem::exists(out));
   const Image img = read_image(out);
   CHECK(img.w == 40);

@@ -4,7 +4,9 @@
 // callback and help text (tvr-sim: --mem-latency N, --trace FILE, ...). Every mistake in the
 // command line is a UsageError (the programs exit with code 2); the flags: ref/README.md, "Usage".
 #pragma once
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,8 @@ struct CliOptions {
   std::string source;   // file name, or phantom spec when volume.phantom
   VolumeOptions volume;
   View view;
+  std::optional<std::array<double, 2>> angles;  // --azimuth, --elevation when given (degrees)
+  glm::dvec3 angles_axis{0, 1, 0};              // the axis they turn about (--vup)
   RenderOptions render;
   SliceOptions slice;
   std::string out, depth_out, base_plane_out;

@@ -65,7 +65,7 @@ const Flag kFlags[] = {
     {"--out", "FILE", Scope::Any, "the image (png, tif, ...; written only after success)"},
     {"--depth-out", "FILE", Scope::Render, "the depth image, 16 bit"},
     {"--base-plane-out", "FILE", Scope::Render, "the base-plane image (16 bit for average: the U8.8 mean)"},
-    {"--stats", nullptr, Scope::Any, "print samples, leaps, voxels visited, time, PSNR against the ideal render"},
+    {"--stats", nullptr, Scope::Any, "print samples, leaps, voxels visited, time"},
     {"--threads", "N", Scope::Any, "threads, 1..256 (default: all cores)"},
     {"--help", nullptr, Scope::Any, "this text"},
 };
@@ -367,6 +367,8 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
   if (angles) {
     const double az = seen.count("--azimuth") ? parse_real("--azimuth", seen["--azimuth"], -1e6, 1e6) : 0;
     const double el = seen.count("--elevation") ? parse_real("--elevation", seen["--elevation"], -90, 90) : 0;
+    o.angles = std::array<double, 2>{az, el};
+    o.angles_axis = o.view.vup;
     view_from_angles(az, el, o.view, o.view.vup);  // --vup (default +y) is the axis they turn about
   }
   // A degenerate view or slice plane is a mistake in the command line (exit 2).

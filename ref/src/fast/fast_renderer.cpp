@@ -1,0 +1,508 @@
+// tvr::FastRenderer (fast_renderer.h): the stage model's frame made fast, bit for bit.
+// The bundle walk below is LeapTraverser::next and render_rows of renderer.cpp folded into
+// one loop per mode; every decision (interval, brick boundary, emptiness, early termination)
+// is the model's, so the pixels and the counters are the model's.
+#include "tvr/fast_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <thread>
+
+#include "thread_pool.h"
+#include "tvr/compositor.h"
+#include "tvr/error.h"
+#include "tvr/shade.h"
+#include "tvr/slice.h"
+#include "tvr/template_gen.h"
+
+namespace tvr {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+uint32_t cl(int32_t t) { return uint32_t(std::clamp(t, 0, 256)); }
+
+// One thread's counters, on a cache line of its own.
+struct alignas(64) Counters {
+  FrameStats s;
+};
+
+// (a, b, k) of a principal axis: a = (k+1) mod 3, b = (k+2) mod 3.
+struct Axes {
+  uint32_t a, b, k;
+  explicit Axes(uint32_t k_axis) : a((k_axis + 1) % 3), b((k_axis + 2) % 3), k(k_axis) {}
+};
+
+constexpr int32_t kNoHit = -1;
+
+// Per-frame tables of a render.
+struct Frame {
+  const FrameConfig& cfg;
+  int32_t na, nb, nk;
+  uint32_t lanes, lb;
+  const uint8_t* vox;               // the volume in (a, b, k) order
+  std::vector<int32_t> tpl_a, tpl_b;
+  std::vector<uint32_t> k_of_s;     // k at step s
+  std::vector<ptrdiff_t> offset;    // tpl_a[s] + Na * (tpl_b[s] + Nb * k(s))
+  CrossTable cross_a, cross_b;
+  uint32_t nba, nbb;                // bricks along a, b (and k)
+  std::vector<uint8_t> bmin, bmax;  // brick min/max in (a, b, k) brick order
+  std::vector<uint8_t> bempty;      // firsthit, average, composite: the brick is empty
+  std::array<uint32_t, 256> qa{}, qr{}, qg{}, qb{};  // composite: q8 of alpha, r, g, b
+
+  Frame(const FrameConfig& c, const BrickMap& bricks, const uint8_t* voxels) : cfg(c), vox(voxels) {
+    const Axes ax(cfg.k_axis);
+    na = int32_t(cfg.dims[ax.a]);
+    nb = int32_t(cfg.dims[ax.b]);
+    nk = int32_t(cfg.dims[ax.k]);
+    lanes = cfg.lanes;
+    lb = bricks.lb;
+    const TemplateGen tpl(cfg);
+    tpl_a.assign(tpl.tpl_a().begin(), tpl.tpl_a().end());
+    tpl_b.assign(tpl.tpl_b().begin(), tpl.tpl_b().end());
+    cross_a = tpl.cross_a();
+    cross_b = tpl.cross_b();
+    k_of_s.resize(size_t(nk));
+    offset.resize(size_t(nk));
+    for (int32_t s = 0; s < nk; ++s) {
+      const uint32_t k = cfg.k_dir ? uint32_t(nk - 1 - s) : uint32_t(s);
+      k_of_s[size_t(s)] = k;
+      offset[size_t(s)] = ptrdiff_t(tpl_a[size_t(s)]) + ptrdiff_t(na) * (ptrdiff_t(tpl_b[size_t(s)]) + ptrdiff_t(nb) * k);
+    }
+
+    std::array<uint32_t, 257> alpha_prefix{};
+    for (int v = 0; v < 256; ++v)
+      alpha_prefix[size_t(v) + 1] = alpha_prefix[size_t(v)] + ((cfg.tf[size_t(v)] >> 24) > 0 ? 1 : 0);
+    nba = bricks.bdims[ax.a];
+    nbb = bricks.bdims[ax.b];
+    const uint32_t nbk = bricks.bdims[ax.k];
+    const size_t n = size_t(nba) * nbb * nbk;
+    bmin.resize(n);
+    bmax.resize(n);
+    bempty.resize(n);
+    std::array<uint32_t, 3> p{};
+    size_t i = 0;
+    for (uint32_t bk = 0; bk < nbk; ++bk)
+      for (uint32_t bb = 0; bb < nbb; ++bb)
+        for (uint32_t ba = 0; ba < nba; ++ba, ++i) {
+          p[ax.a] = ba;
+          p[ax.b] = bb;
+          p[ax.k] = bk;
+          const size_t src = bricks.index(p[0], p[1], p[2]);
+          const uint32_t mn = bricks.min[src], mx = bricks.max[src];
+          bmin[i] = uint8_t(mn);
+          bmax[i] = uint8_t(mx);
+          bool empty = false;
+          switch (cfg.mode) {
+            case Mode::FirstHit: empty = mx < cfg.threshold; break;
+            case Mode::Average: empty = mx == 0; break;
+            case Mode::Composite: empty = alpha_prefix[mx + 1] == alpha_prefix[mn]; break;
+            case Mode::Mip:
+            case Mode::MinIp: break;  // against the lanes' running max/min
+          }
+          bempty[i] = empty;
+        }
+    for (int v = 0; v < 256; ++v) {
+      const uint32_t e = cfg.tf[size_t(v)];
+      qr[size_t(v)] = Compositor::q8(e & 255u);
+      qg[size_t(v)] = Compositor::q8((e >> 8) & 255u);
+      qb[size_t(v)] = Compositor::q8((e >> 16) & 255u);
+      qa[size_t(v)] = Compositor::q8(e >> 24);
+    }
+  }
+};
+
+struct Lane {
+  bool done = false;
+  bool seen = false;  // minip: a sample or leap happened
+  uint32_t max = 0, min = 255;
+  uint32_t sum = 0, count = 0;
+  uint32_t acc_a = 0, acc_r = 0, acc_g = 0, acc_b = 0;
+  uint32_t value = 0;
+  int32_t hit_s = kNoHit;
+};
+
+constexpr uint32_t kMaxLanes = 8;
+
+// Compositor::sample for mode M; not_done counts the lanes still running.
+template <Mode M>
+inline void sample(const Frame& f, Lane& l, uint32_t v, uint32_t s, uint32_t& not_done) {
+  if (l.done) return;
+  if constexpr (M == Mode::FirstHit) {
+    if (v >= f.cfg.threshold) {
+      l.value = v;
+      l.hit_s = int32_t(s);
+      l.done = true;
+      --not_done;
+    }
+  } else if constexpr (M == Mode::Average) {
+    l.sum += v;
+    l.count += 1;
+  } else if constexpr (M == Mode::Mip) {
+    if (v > l.max) {
+      l.max = v;
+      l.hit_s = int32_t(s);
+    }
+  } else if constexpr (M == Mode::MinIp) {
+    l.seen = true;
+    if (v < l.min) {
+      l.min = v;
+      l.hit_s = int32_t(s);
+    }
+  } else {
+    const uint32_t qa = f.qa[v];
+    if (qa != 0) {  // alpha 0 adds nothing
+      if (l.hit_s == kNoHit) l.hit_s = int32_t(s);
+      const uint32_t w = ((65536u - l.acc_a) * qa) >> 8;
+      l.acc_r += (w * f.qr[v]) >> 8;
+      l.acc_g += (w * f.qg[v]) >> 8;
+      l.acc_b += (w * f.qb[v]) >> 8;
+      l.acc_a += w;
+    }
+    if (l.acc_a >= f.cfg.opacity_limit) {
+      l.done = true;
+      --not_done;
+    }
+  }
+}
+
+template <Mode M>
+inline void leap(Lane* lanes, uint32_t p, uint32_t n) {
+  for (uint32_t l = 0; l < p; ++l) {
+    if (lanes[l].done) continue;
+    if constexpr (M == Mode::Average) lanes[l].count += n;
+    if constexpr (M == Mode::MinIp) lanes[l].seen = true;
+  }
+}
+
+// LeapTraverser::empty for the (at most two) bricks of a bundle at (a_lo, b, k).
+template <Mode M>
+inline bool empty(const Frame& f, const Lane* lanes, int32_t a_lo, int32_t b, uint32_t k) {
+  const uint32_t ba_lo = uint32_t(a_lo) >> f.lb, ba_hi = uint32_t(a_lo + int32_t(f.lanes) - 1) >> f.lb;
+  const size_t row = size_t(f.nba) * ((uint32_t(b) >> f.lb) + size_t(f.nbb) * (k >> f.lb));
+  if constexpr (M == Mode::Mip) {
+    uint32_t lowest = 255;
+    for (uint32_t l = 0; l < f.lanes; ++l) lowest = std::min(lowest, lanes[l].max);
+    for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
+      if (f.bmax[row + ba] > lowest) return false;
+  } else if constexpr (M == Mode::MinIp) {
+    uint32_t highest = 0;
+    for (uint32_t l = 0; l < f.lanes; ++l) highest = std::max(highest, lanes[l].min);
+    for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
+      if (f.bmin[row + ba] < highest) return false;
+  } else {
+    for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
+      if (!f.bempty[row + ba]) return false;
+  }
+  return true;
+}
+
+// LeapTraverser::boundary: the step at which the bundle enters the next brick.
+inline uint32_t boundary(const Frame& f, uint32_t s, int32_t i_lo, int32_t j, int32_t a_lo, int32_t b) {
+  const uint32_t lb = f.lb;
+  const int32_t i_hi = i_lo + int32_t(f.lanes) - 1, a_hi = a_lo + int32_t(f.lanes) - 1;
+  const int32_t k = f.cfg.k_dir ? f.nk - 1 - int32_t(s) : int32_t(s);
+  const uint32_t s_k = f.cfg.k_dir ? uint32_t(f.nk - ((k >> lb) << lb)) : uint32_t(((k >> lb) + 1) << lb);
+  uint32_t s_a, s_b;
+  if (!f.cfg.line_a.neg) {
+    s_a = f.cross_a[cl(std::min(((a_hi >> lb) + 1) << lb, f.na) - i_hi)];
+  } else {
+    s_a = f.cross_a[cl(i_lo - (((a_lo >> lb) << lb) - 1))];
+  }
+  if (!f.cfg.line_b.neg) {
+    s_b = f.cross_b[cl(std::min(((b >> lb) + 1) << lb, f.nb) - j)];
+  } else {
+    s_b = f.cross_b[cl(j - (((b >> lb) << lb) - 1))];
+  }
+  return std::min({s_k, s_a, s_b});
+}
+
+template <Mode M>
+BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
+  BpPixel p;
+  if (l.hit_s != kNoHit) {
+    const size_t s = size_t(l.hit_s);
+    p.depth = uint16_t(l.hit_s);
+    p.hit_a = uint16_t(a + f.tpl_a[s]);
+    p.hit_b = uint16_t(j + f.tpl_b[s]);
+    p.hit_k = uint16_t(f.k_of_s[s]);
+  }
+  if constexpr (M == Mode::FirstHit) {
+    p.rgba = gray_rgba(l.value);
+  } else if constexpr (M == Mode::Average) {
+    p.mean88 = uint16_t(Compositor::mean88(l.sum, l.count));
+    p.rgba = gray_rgba(std::min<uint32_t>(255, (p.mean88 + 128u) >> 8));
+    p.depth = kNoDepth;
+  } else if constexpr (M == Mode::Mip) {
+    p.rgba = gray_rgba(l.max);
+  } else if constexpr (M == Mode::MinIp) {
+    p.rgba = gray_rgba(l.seen ? l.min : 0);
+  } else {
+    p.rgba = pack_rgba(Compositor::to8(l.acc_r), Compositor::to8(l.acc_g), Compositor::to8(l.acc_b), Compositor::to8(l.acc_a));
+  }
+  return p;
+}
+
+// Base-plane rows r0 .. r1-1: every bundle walked as LeapTraverser walks it.
+template <Mode M>
+void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, FrameStats& st) {
+  const FrameConfig& cfg = f.cfg;
+  const uint32_t p = f.lanes;
+  const uint32_t per_row = (cfg.bp_w + p - 1) / p;
+  const int32_t na = f.na, nb = f.nb;
+  Lane lanes[kMaxLanes];
+  uint64_t samples = 0, leaps = 0, leap_steps = 0, early = 0;
+  for (uint32_t r = r0; r < r1; ++r) {
+    const int32_t j = cfg.j0 + int32_t(r);
+    BpPixel* out = &bp.px[size_t(r) * bp.w];
+    for (uint32_t n = 0; n < per_row; ++n) {
+      const uint32_t col = n * p;
+      const int32_t i_lo = cfg.i0 + int32_t(col), i_hi = i_lo + int32_t(p) - 1;
+      const uint32_t live = std::min(p, cfg.bp_w - col);
+      for (uint32_t l = 0; l < p; ++l) {
+        lanes[l] = Lane{};
+        lanes[l].done = l >= live;
+      }
+      uint32_t not_done = live;
+
+      // Section 4: the interval.
+      uint32_t in_a, out_a, in_b, out_b;
+      if (!cfg.line_a.neg) {
+        in_a = f.cross_a[cl(-i_hi)];
+        out_a = f.cross_a[cl(na - i_lo)];
+      } else {
+        in_a = f.cross_a[cl(i_lo - (na - 1))];
+        out_a = f.cross_a[cl(i_hi + 1)];
+      }
+      if (!cfg.line_b.neg) {
+        in_b = f.cross_b[cl(-j)];
+        out_b = f.cross_b[cl(nb - j)];
+      } else {
+        in_b = f.cross_b[cl(j - (nb - 1))];
+        out_b = f.cross_b[cl(j + 1)];
+      }
+      uint32_t s = std::max(in_a, in_b);
+      const uint32_t s_end = std::min(out_a, out_b);
+      uint32_t run_end = s;
+      const ptrdiff_t base = ptrdiff_t(i_lo) + ptrdiff_t(na) * j;
+
+      // Section 5: the walk.
+      while (s < s_end) {
+        if (not_done == 0) {
+          ++early;
+          break;
+        }
+        if (s < run_end) {  // a non-empty brick run: every lane inside
+          do {
+            const uint8_t* v = f.vox + (base + f.offset[s]);
+            for (uint32_t l = 0; l < p; ++l) sample<M>(f, lanes[l], v[l], s, not_done);
+            samples += p;
+            ++s;
+          } while (s < run_end && not_done != 0);
+          continue;
+        }
+        const int32_t a_lo = i_lo + f.tpl_a[s];
+        if (cfg.leap && a_lo >= 0 && a_lo + int32_t(p) <= na) {
+          const int32_t b = j + f.tpl_b[s];
+          const uint32_t s_next = std::min(boundary(f, s, i_lo, j, a_lo, b), s_end);
+          if (empty<M>(f, lanes, a_lo, b, f.k_of_s[s])) {
+            ++leaps;
+            leap_steps += s_next - s;
+            leap<M>(lanes, p, s_next - s);
+            s = s_next;
+            continue;
+          }
+          run_end = s_next;
+        }
+        const ptrdiff_t at = base + f.offset[s];
+        for (uint32_t l = 0; l < p; ++l) {
+          const int32_t a = a_lo + int32_t(l);
+          if (a < 0 || a >= na) continue;
+          ++samples;
+          sample<M>(f, lanes[l], f.vox[at + ptrdiff_t(l)], s, not_done);
+        }
+        ++s;
+      }
+      for (uint32_t l = 0; l < live; ++l) out[col + l] = pixel<M>(f, lanes[l], i_lo + int32_t(l), j);
+    }
+  }
+  st.bundles += uint64_t(r1 - r0) * per_row;
+  st.samples += samples;
+  st.leaps += leaps;
+  st.leap_steps += leap_steps;
+  st.early_term += early;
+  st.voxels_visited += samples + uint64_t(p) * leap_steps;
+}
+
+void check(const FrameConfig& cfg, const Volume& vol) {
+  if (const std::string e = cfg.validate(); !e.empty()) throw Error(e);
+  for (int i = 0; i < 3; ++i)
+    if (uint32_t(vol.dims[i]) != cfg.dims[i] || vol.data.size() != vol.size())
+      throw Error("render: volume '" + vol.name + "' does not match the frame configuration's dims");
+}
+
+constexpr uint32_t kRowsPerTask = 4;
+
+BasePlaneImage base_plane(const Frame& f, ThreadPool& pool, FrameStats& stats) {
+  const FrameConfig& cfg = f.cfg;
+  BasePlaneImage bp;
+  bp.w = int(cfg.bp_w);
+  bp.h = int(cfg.bp_h);
+  bp.px.resize(size_t(bp.w) * bp.h);
+  std::vector<Counters> part(size_t(pool.threads()));
+  const size_t tasks = (cfg.bp_h + kRowsPerTask - 1) / kRowsPerTask;
+  auto rows = [&](auto fn) {
+    pool.run(tasks, [&](size_t t, int worker) {
+      const uint32_t r0 = uint32_t(t) * kRowsPerTask, r1 = std::min(cfg.bp_h, r0 + kRowsPerTask);
+      fn(f, r0, r1, bp, part[size_t(worker)].s);
+    });
+  };
+  switch (cfg.mode) {
+    case Mode::FirstHit: rows(render_rows<Mode::FirstHit>); break;
+    case Mode::Average: rows(render_rows<Mode::Average>); break;
+    case Mode::Mip: rows(render_rows<Mode::Mip>); break;
+    case Mode::MinIp: rows(render_rows<Mode::MinIp>); break;
+    case Mode::Composite: rows(render_rows<Mode::Composite>); break;
+  }
+  for (const Counters& c : part) {
+    stats.samples += c.s.samples;
+    stats.leaps += c.s.leaps;
+    stats.leap_steps += c.s.leap_steps;
+    stats.bundles += c.s.bundles;
+    stats.early_term += c.s.early_term;
+    stats.voxels_visited += c.s.voxels_visited;
+  }
+  return bp;
+}
+
+// Shade::run in horizontal bands: each band is shaded as its own image with 3 rows of the
+// neighbours around it (1 for the normals' neighbours + 2 for a 5x5 smoothing), which gives
+// the band's rows exactly the values of the whole image.
+void shade(const FrameConfig& cfg, const Volume& vol, ThreadPool& pool, BasePlaneImage& bp) {
+  if (!cfg.shade) return;
+  constexpr int kHalo = 3;
+  const int bands = std::min(bp.h, pool.threads() * 4);
+  if (bands <= 1) {
+    Shade(cfg).run(bp, vol);
+    return;
+  }
+  BasePlaneImage out = bp;
+  pool.run(size_t(bands), [&](size_t t, int) {
+    const int r0 = int(int64_t(bp.h) * int64_t(t) / bands), r1 = int(int64_t(bp.h) * int64_t(t + 1) / bands);
+    const int h0 = std::max(0, r0 - kHalo), h1 = std::min(bp.h, r1 + kHalo);
+    BasePlaneImage band;
+    band.w = bp.w;
+    band.h = h1 - h0;
+    band.px.assign(bp.px.begin() + ptrdiff_t(h0) * bp.w, bp.px.begin() + ptrdiff_t(h1) * bp.w);
+    Shade(cfg).run(band, vol);
+    std::copy(band.px.begin() + ptrdiff_t(r0 - h0) * bp.w, band.px.begin() + ptrdiff_t(r1 - h0) * bp.w,
+              out.px.begin() + ptrdiff_t(r0) * bp.w);
+  });
+  bp = std::move(out);
+}
+
+// warp_image with the map evaluated by increments along each row, rows on the pool.
+Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
+  if (cfg.out_w < 1 || cfg.out_w > 1024 || cfg.out_h < 1 || cfg.out_h > 1024)
+    throw Error("warp: viewport " + std::to_string(cfg.out_w) + "x" + std::to_string(cfg.out_h) + " is out of range (1..1024 each)");
+  Image img;
+  img.w = int(cfg.out_w);
+  img.h = int(cfg.out_h);
+  img.rgba.resize(size_t(img.w) * img.h);
+  img.depth.resize(size_t(img.w) * img.h);
+  const BpPixel bg{};
+  const int64_t w = bp.w, h = bp.h;
+  auto tap = [&](int64_t c, int64_t r) -> const BpPixel& {
+    return (uint64_t(c) >= uint64_t(w) || uint64_t(r) >= uint64_t(h)) ? bg : bp.px[size_t(r * w + c)];
+  };
+  const int64_t m00 = cfg.warp_m[0], m01 = cfg.warp_m[1], m10 = cfg.warp_m[2], m11 = cfg.warp_m[3];
+  pool.run(size_t(img.h), [&](size_t row, int) {
+    const int64_t y = int64_t(row);
+    int64_t u = int64_t(cfg.warp_t[0]) + m01 * y, v = int64_t(cfg.warp_t[1]) + m11 * y;
+    uint32_t* rgba = &img.rgba[size_t(y) * img.w];
+    uint16_t* depth = &img.depth[size_t(y) * img.w];
+    for (int x = 0; x < img.w; ++x, u += m00, v += m10) {
+      const BpPixel& near = tap((u + (1 << 15)) >> 16, (v + (1 << 15)) >> 16);
+      depth[x] = near.depth;
+      if (!cfg.bilinear) {
+        rgba[x] = near.rgba;
+        continue;
+      }
+      const int64_t c0 = u >> 16, r0 = v >> 16, fx = (u >> 8) & 255, fy = (v >> 8) & 255;
+      const uint32_t p0 = tap(c0, r0).rgba, p1 = tap(c0 + 1, r0).rgba, p2 = tap(c0, r0 + 1).rgba, p3 = tap(c0 + 1, r0 + 1).rgba;
+      const int64_t w0 = (256 - fx) * (256 - fy), w1 = fx * (256 - fy), w2 = (256 - fx) * fy, w3 = fx * fy;
+      uint32_t o = 0;
+      for (int ch = 0; ch < 32; ch += 8) {
+        const int64_t s = w0 * ((p0 >> ch) & 255) + w1 * ((p1 >> ch) & 255) + w2 * ((p2 >> ch) & 255) + w3 * ((p3 >> ch) & 255);
+        o |= uint32_t((s + (1 << 15)) >> 16) << ch;
+      }
+      rgba[x] = o;
+    }
+  });
+  return img;
+}
+
+}  // namespace
+
+const BrickMap& PreparedVolume::bricks() {
+  if (!have_bricks_) {
+    const auto t0 = Clock::now();
+    bricks_ = BrickScan::run(vol_);
+    have_bricks_ = true;
+    prepare_ms_ += ms_since(t0);
+  }
+  return bricks_;
+}
+
+const uint8_t* PreparedVolume::permuted(uint32_t k_axis) {
+  if (k_axis == 2) return vol_.data.data();  // (a, b, k) = (x, y, z): the volume as it is
+  std::vector<uint8_t>& p = permuted_[k_axis % 3];
+  if (p.empty() && vol_.size() > 0) {
+    const auto t0 = Clock::now();
+    const Axes ax(k_axis);
+    const size_t n[3] = {size_t(vol_.dims[0]), size_t(vol_.dims[1]), size_t(vol_.dims[2])};
+    const size_t stride[3] = {1, n[0], n[0] * n[1]};
+    const size_t na = n[ax.a], nb = n[ax.b], nk = n[ax.k];
+    const size_t sa = stride[ax.a], sb = stride[ax.b], sk = stride[ax.k];
+    p.resize(vol_.size());
+    uint8_t* out = p.data();
+    for (size_t k = 0; k < nk; ++k)
+      for (size_t b = 0; b < nb; ++b) {
+        const uint8_t* in = vol_.data.data() + k * sk + b * sb;
+        for (size_t a = 0; a < na; ++a) *out++ = in[a * sa];
+      }
+    prepare_ms_ += ms_since(t0);
+  }
+  return p.data();
+}
+
+FastRenderer::FastRenderer(const Volume& vol, int threads) : prepared_(vol) {
+  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  pool_ = std::make_unique<ThreadPool>(threads);
+}
+
+FastRenderer::~FastRenderer() = default;
+
+FrameResult FastRenderer::render(const FrameConfig& cfg) {
+  const auto t0 = Clock::now();
+  const Volume& vol = prepared_.volume();
+  FrameResult res;
+  check(cfg, vol);
+  if (cfg.op == Op::Slice) {
+    res.image = slice_image(cfg, vol);
+  } else {
+    if (cfg.lanes < 1 || cfg.lanes > kMaxLanes) throw Error("render: P = " + std::to_string(cfg.lanes) + " lanes is out of range");
+    const Frame f(cfg, prepared_.bricks(), prepared_.permuted(cfg.k_axis));
+    res.bp = base_plane(f, *pool_, res.stats);
+    shade(cfg, vol, *pool_, res.bp);
+    res.image = warp(cfg, res.bp, *pool_);
+  }
+  res.stats.ms = ms_since(t0);
+  return res;
+}
+
+}  // namespace tvr
