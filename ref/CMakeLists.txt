@@ -4,7 +4,16 @@
 file(GLOB_RECURSE TVR_REF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tvr_ref STATIC ${TVR_REF_SOURCES})
 target_include_directories(tvr_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${GLM_INCLUDE_DIR})
-target_link_libraries(tvr_ref PUBLIC PkgConfig::OIIO ZLIB::ZLIB Threads::Threads PRIVATE tvr_warnings)
+# DICOM through GDCM, NIfTI through libnifti2 (Debian libgdcm-dev, libnifti2-dev).
+find_package(GDCM REQUIRED)
+# Debian 12's NIFTIConfig.cmake points at /usr/lib (the libraries are in the multiarch folder):
+# find the header and libraries directly.
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+target_include_directories(tvr_ref PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
+target_link_libraries(tvr_ref PUBLIC PkgConfig::OIIO ZLIB::ZLIB Threads::Threads
+                      PRIVATE tvr_warnings gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} m)
 
 add_executable(tvr cli/tvr.cpp)
 target_link_libraries(tvr PRIVATE tvr_ref tvr_warnings)

@@ -19,7 +19,9 @@ done
 
 debs=(build-essential cmake pkg-config verilator libopenimageio-dev openimageio-tools
       libglm-dev catch2 zlib1g-dev ca-certificates yosys python3 python3-pip
-      libvolpack1-dev)  # libvolpack1-dev: the VolPack renderer make bench compares against
+      libvolpack1-dev  # the VolPack renderer make bench compares against
+      libgdcm-dev libnifti2-dev
+      libgdcm-tools dcmtk python3-numpy python3-nibabel)  # the last four write the reader tests' files
 if [ "$want_synth" = 1 ]; then
   debs+=(nextpnr-ice40 fpga-icestorm gtkwave)
 fi

@@ -100,6 +100,9 @@ void write_outputs(const tvr::CliOptions& o, const tvr::FrameConfig& cfg, const 
 
 void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const tvr::Volume& vol, double prepare_ms) {
   const tvr::FrameStats& s = res.stats;
+  std::printf("volume         %dx%dx%d, spacing %g,%g,%g%s%s\n", vol.nx(), vol.ny(), vol.nz(), vol.spacing[0],
+              vol.spacing[1], vol.spacing[2], vol.axis_map ? ", " : "",
+              vol.axis_map ? tvr::describe(*vol.axis_map).c_str() : "");
   std::printf("image          %dx%d\n", res.image.w, res.image.h);
   if (cfg.op == tvr::Op::Render) {
     std::printf("base plane     %ux%u, P = %u, k axis %c%s\n", cfg.bp_w, cfg.bp_h, cfg.lanes, "xyz"[cfg.k_axis],

@@ -20,7 +20,15 @@ struct RawSamples {
   bool big_endian = false;
   std::optional<std::array<double, 3>> spacing;  // when the header gives one
   std::vector<uint8_t> bytes;                    // dims product * bytes_per_sample(type)
+  std::vector<float> reals;                      // type Real: the values, x fastest
+  // When the file says where its index axes point: directions[c] = RAS+ world direction of
+  // index axis c (any length). LPS files negate the first two components.
+  std::optional<std::array<std::array<double, 3>, 3>> directions;
 };
+
+// The samples of dims, reordered by `map` (volume axis w = file axis map.file_axis[w]).
+std::vector<uint8_t> reorient(const std::vector<uint8_t>& data, const std::array<int, 3>& dims, const AxisMap& map,
+                              std::array<int, 3>& out_dims);
 
 int bytes_per_sample(SampleType type);
 
@@ -55,5 +63,11 @@ double parse_double(const std::string& s, const std::string& where);
 RawSamples read_nrrd(const std::string& path);
 RawSamples read_metaimage(const std::string& path);
 RawSamples read_den(const std::string& path);
+RawSamples read_nifti(const std::string& path);
+// A DICOM series: `path` a directory, or one file of the series (the series is then the files
+// of its directory with the same Series Instance UID).
+RawSamples read_dicom_series(const std::string& path);
+// True when `path` is a file with the DICOM preamble ("DICM" at byte 128).
+bool is_dicom_file(const std::string& path);
 
 }  // namespace tvr::detail

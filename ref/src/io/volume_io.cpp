@@ -30,6 +30,7 @@ int bytes_per_sample(SampleType type) {
     case SampleType::Int8: return 1;
     case SampleType::UInt16:
     case SampleType::Int16: return 2;
+    case SampleType::Real: return 4;
   }
   return 1;
 }
@@ -289,6 +290,7 @@ std::vector<int32_t> decode_samples(const RawSamples& rs) {
         v[i] = rs.type == SampleType::Int16 ? int32_t(int16_t(u)) : int32_t(u);
         break;
       }
+      case SampleType::Real: break;  // in rs.reals, never decoded here
     }
   }
   return v;
@@ -316,15 +318,37 @@ std::array<double, 2> auto_window_level(const std::vector<int32_t>& samples) {
   return {std::max(hi - lo, 1.0), (lo + hi) / 2};
 }
 
+std::array<double, 2> auto_window_level(const std::vector<float>& samples) {
+  std::vector<float> s;
+  s.reserve(samples.size());
+  for (float v : samples)
+    if (!std::isnan(v)) s.push_back(v);
+  if (s.empty()) return {1, 0};
+  const size_t n = s.size();
+  std::nth_element(s.begin(), s.begin() + long((n - 1) / 100), s.end());
+  const double lo = s[(n - 1) / 100];
+  std::nth_element(s.begin(), s.begin() + long((n - 1) * 99 / 100), s.end());
+  const double hi = s[(n - 1) * 99 / 100];
+  return {hi > lo ? hi - lo : 1.0, (lo + hi) / 2};
+}
+
 Volume load_volume(const std::string& source, const VolumeOptions& options) {
   Volume vol;
   if (options.phantom) {
     vol = make_phantom(source);
   } else {
-    file_size(source, source);  // "no such file" before anything else
+    std::error_code ec;
+    const bool directory = std::filesystem::is_directory(source, ec);
+    if (!directory) file_size(source, source);  // "no such file" before anything else
     std::string ext = extension_of(source);
+    const std::string name = lower(std::filesystem::path(source).filename().string());
+    const bool gz_nifti = name.size() > 7 && name.compare(name.size() - 7, 7, ".nii.gz") == 0;
     RawSamples rs;
-    if (ext == ".nrrd" || ext == ".nhdr") {
+    if (directory || ext == ".dcm" || ext == ".ima" || (!options.dims && is_dicom_file(source))) {
+      rs = read_dicom_series(source);
+    } else if (ext == ".nii" || gz_nifti || ext == ".hdr" || (ext == ".img" && !options.dims)) {
+      rs = read_nifti(source);
+    } else if (ext == ".nrrd" || ext == ".nhdr") {
       rs = read_nrrd(source);
     } else if (ext == ".mhd" || ext == ".mha") {
       rs = read_metaimage(source);
@@ -337,15 +361,29 @@ Volume load_volume(const std::string& source, const VolumeOptions& options) {
       rs = read_raw(source, *d, options.type.value_or(SampleType::UInt8), options.big_endian);
     } else {
       throw Error(source + ": unknown format '" + (ext.empty() ? std::string("(no extension)") : ext) +
-                  "': use .nrrd, .nhdr, .mhd, .mha, .den, the NAME.XxYxZ naming, or --dims for raw data");
+                  "': use .nrrd, .nhdr, .mhd, .mha, .den, .nii, .nii.gz, .hdr/.img, a DICOM file or directory, "
+                  "the NAME.XxYxZ naming, or --dims for raw data");
     }
     vol.dims = rs.dims;
-    if (rs.spacing) {
+    if (rs.spacing && !options.spacing) {
       check_spacing(source, *rs.spacing, "spacing in the header");
       vol.spacing = *rs.spacing;
     }
+    // Checked before any sample is mapped, so a degenerate header fails early.
+    std::optional<AxisMap> axis_map;
+    if (rs.directions) axis_map = ras_axis_map(*rs.directions, source);
     auto wl = choose_window(source, options, rs.type);
-    if (!wl) {
+    if (rs.type == SampleType::Real) {
+      double w = wl ? wl->window : 0, l = wl ? wl->level : 0;
+      if (!wl || wl->automatic) {
+        auto a = auto_window_level(rs.reals);
+        w = a[0];
+        l = a[1];
+      }
+      vol.data.resize(rs.reals.size());
+      for (size_t i = 0; i < rs.reals.size(); ++i) vol.data[i] = window_level_map(rs.reals[i], w, l);
+      rs.reals = {};
+    } else if (!wl) {
       vol.data = std::move(rs.bytes);
     } else {
       std::vector<int32_t> samples = decode_samples(rs);
@@ -358,6 +396,12 @@ Volume load_volume(const std::string& source, const VolumeOptions& options) {
       }
       vol.data.resize(samples.size());
       for (size_t i = 0; i < samples.size(); ++i) vol.data[i] = window_level_map(samples[i], w, l);
+    }
+    if (axis_map) {
+      const std::array<double, 3> file_spacing = vol.spacing;
+      for (int w = 0; w < 3; ++w) vol.spacing[w] = file_spacing[axis_map->file_axis[w]];
+      vol.data = reorient(vol.data, rs.dims, *axis_map, vol.dims);
+      vol.axis_map = axis_map;
     }
   }
   if (options.spacing) {

@@ -38,6 +38,7 @@ RawSamples read_metaimage(const std::string& path) {
   std::optional<SampleType> type;
   std::optional<std::string> data_file;
   std::optional<std::array<double, 3>> spacing, element_size;
+  std::optional<std::array<double, 9>> transform;
   bool big = false, compressed = false;
   long long header_size = 0;
 
@@ -79,6 +80,12 @@ RawSamples read_metaimage(const std::string& path) {
       else throw Error(kwhere + ": unknown element type '" + value + "' (MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT are read)");
     } else if (key == "elementspacing") {
       spacing = three_doubles(value, kwhere);
+    } else if (key == "transformmatrix" || key == "rotation" || key == "orientation") {
+      auto p = split_ws(value);
+      if (p.size() != 9) throw Error(kwhere + ": expected 9 numbers, got '" + value + "'");
+      std::array<double, 9> m{};
+      for (int i = 0; i < 9; ++i) m[i] = parse_double(p[i], kwhere);
+      transform = m;
     } else if (key == "elementsize") {
       element_size = three_doubles(value, kwhere);
     } else if (key == "binarydatabyteordermsb" || key == "elementbyteordermsb") {
@@ -98,7 +105,7 @@ RawSamples read_metaimage(const std::string& path) {
         throw Error(kwhere + ": data file lists and patterns are not supported, give one file or LOCAL");
       data_file = value;
     }
-    // Other keys (Offset, TransformMatrix, AnatomicalOrientation, ...) do not change the voxels.
+    // Other keys (Offset, AnatomicalOrientation, ...) do not change the voxels.
   }
 
   if (!ndims) throw Error(path + ": missing field 'NDims'");
@@ -110,6 +117,13 @@ RawSamples read_metaimage(const std::string& path) {
   rs.type = *type;
   rs.big_endian = big;
   rs.spacing = spacing ? spacing : element_size;
+  if (transform) {
+    // ITK's convention: numbers 3c..3c+2 are the direction of index axis c, in LPS.
+    std::array<std::array<double, 3>, 3> d{};
+    for (int c = 0; c < 3; ++c)
+      for (int w = 0; w < 3; ++w) d[c][w] = (*transform)[size_t(3 * c + w)] * (w < 2 ? -1 : 1);
+    rs.directions = d;
+  }
   const uint64_t expected = uint64_t(rs.dims[0]) * rs.dims[1] * rs.dims[2] * bytes_per_sample(rs.type);
 
   if (*data_file == "LOCAL") {

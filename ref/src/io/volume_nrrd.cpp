@@ -26,10 +26,10 @@ std::optional<SampleType> nrrd_type(const std::string& t) {
   return std::nullopt;
 }
 
-// "(1,0,0) (0,1,0) (0,0,2.5)" -> the three vectors' lengths.
-std::array<double, 3> spacing_from_directions(const std::string& value, const std::string& where) {
+// "(1,0,0) (0,1,0) (0,0,2.5)" -> the three vectors.
+std::array<std::array<double, 3>, 3> parse_directions(const std::string& value, const std::string& where) {
   static const std::regex kVec(R"(\(([^)]*)\))");
-  std::array<double, 3> out{};
+  std::array<std::array<double, 3>, 3> out{};
   int n = 0;
   for (auto it = std::sregex_iterator(value.begin(), value.end(), kVec); it != std::sregex_iterator(); ++it, ++n) {
     if (n >= 3) throw Error(where + ": more than 3 vectors in '" + value + "'");
@@ -37,15 +37,26 @@ std::array<double, 3> spacing_from_directions(const std::string& value, const st
     for (char& c : inner) if (c == ',') c = ' ';
     auto parts = split_ws(inner);
     if (parts.size() != 3) throw Error(where + ": vector '(" + std::string((*it)[1]) + ")' needs 3 components");
-    double sq = 0;
-    for (const auto& p : parts) {
-      double v = parse_double(p, where);
-      sq += v * v;
-    }
-    out[n] = std::sqrt(sq);
+    for (int w = 0; w < 3; ++w) out[n][w] = parse_double(parts[w], where);
   }
   if (n != 3) throw Error(where + ": expected 3 vectors like (1,0,0), got '" + value + "'");
   return out;
+}
+
+std::array<double, 3> lengths(const std::array<std::array<double, 3>, 3>& d) {
+  std::array<double, 3> out{};
+  for (int c = 0; c < 3; ++c) out[c] = std::sqrt(d[c][0] * d[c][0] + d[c][1] * d[c][1] + d[c][2] * d[c][2]);
+  return out;
+}
+
+// The signs that take a NRRD anatomical space to RAS+, or nullopt for a space without anatomy
+// (scanner-xyz, 3D-right-handed, ...), whose directions give spacing only.
+std::optional<std::array<double, 3>> to_ras(const std::string& space) {
+  const std::string s = lower(space);
+  if (s == "right-anterior-superior" || s == "ras") return std::array<double, 3>{1, 1, 1};
+  if (s == "left-anterior-superior" || s == "las") return std::array<double, 3>{-1, 1, 1};
+  if (s == "left-posterior-superior" || s == "lps") return std::array<double, 3>{-1, -1, 1};
+  return std::nullopt;
 }
 
 }  // namespace
@@ -70,6 +81,8 @@ RawSamples read_nrrd(const std::string& path) {
   std::optional<std::array<long long, 3>> sizes;
   std::optional<std::string> encoding, data_file;
   std::optional<std::array<double, 3>> spacing;
+  std::optional<std::array<std::array<double, 3>, 3>> directions;
+  std::optional<std::string> space;
   bool big = false;
   long long line_skip = 0, byte_skip = 0;
 
@@ -124,7 +137,10 @@ RawSamples read_nrrd(const std::string& path) {
       if (p.size() != 3) throw Error(fwhere + ": expected 3 spacings, got '" + value + "'");
       spacing = std::array<double, 3>{parse_double(p[0], fwhere), parse_double(p[1], fwhere), parse_double(p[2], fwhere)};
     } else if (field == "space directions") {
-      spacing = spacing_from_directions(value, fwhere);
+      directions = parse_directions(value, fwhere);
+      spacing = lengths(*directions);
+    } else if (field == "space") {
+      space = value;
     } else if (field == "data file" || field == "datafile") {
       if (value.rfind("LIST", 0) == 0 || value.find('%') != std::string::npos)
         throw Error(fwhere + ": data file lists and patterns are not supported, give one file");
@@ -136,7 +152,7 @@ RawSamples read_nrrd(const std::string& path) {
       byte_skip = parse_int(value, fwhere);
       if (byte_skip < -1) throw Error(fwhere + ": must be >= -1");
     }
-    // Other fields (space, space origin, kinds, centers, content, ...) do not change the voxels.
+    // Other fields (space origin, kinds, centers, content, ...) do not change the voxels.
   }
 
   if (!dimension) throw Error(path + ": missing field 'dimension'");
@@ -149,6 +165,13 @@ RawSamples read_nrrd(const std::string& path) {
   rs.type = *type;
   rs.big_endian = big;
   rs.spacing = spacing;
+  if (directions && space) {
+    if (auto sign = to_ras(*space)) {
+      rs.directions = directions;
+      for (auto& d : *rs.directions)
+        for (int w = 0; w < 3; ++w) d[w] *= (*sign)[w];
+    }
+  }
   const uint64_t expected = uint64_t(rs.dims[0]) * rs.dims[1] * rs.dims[2] * bytes_per_sample(rs.type);
   const bool gz = *encoding == "gzip";
   if (gz && byte_skip < 0) throw Error(path + ": byte skip -1 cannot be used with gzip encoding");
