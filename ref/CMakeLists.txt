@@ -17,3 +17,5 @@ target_link_libraries(tvr_ref PUBLIC PkgConfig::OIIO ZLIB::ZLIB Threads::Threads
 
 add_executable(tvr cli/tvr.cpp)
 target_link_libraries(tvr PRIVATE tvr_ref tvr_warnings)
+# `tvr view` runs tvr-view (viewer/); the path only, no build dependency.
+target_compile_definitions(tvr PRIVATE TVR_VIEW_EXE="${CMAKE_BINARY_DIR}/viewer/tvr-view")

@@ -2,14 +2,19 @@
 // frame exactly as the core does; `tvr slice SOURCE [flags]` extracts a slice. Flags and exit
 // codes: ref/README.md, "Usage". Twin: tb/tvr_sim.cpp (the same command line on the RTL).
 // Renders with FastRenderer unless --engine model; --frames N renders a turntable with the
-// prepared volume reused.
+// prepared volume reused. `tvr view ...` runs the window, tvr-view (viewer/), with the same
+// arguments.
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "tvr/cli_options.h"
 #include "tvr/fast_renderer.h"
@@ -118,6 +123,7 @@ void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const
 
 int run(int argc, char** argv) {
   tvr::CliParser parser("tvr");
+  parser.add_command("view", "an interactive window (tvr-view; its flags: tvr view --help)");
   TvrOptions t;
   parser.add_option("--engine", "fast|model", "render with the fast path (default) or the stage model", [&t](const std::string& v) {
     if (v != "fast" && v != "model") throw tvr::UsageError("--engine '" + v + "' is not fast or model");
@@ -165,9 +171,30 @@ int run(int argc, char** argv) {
   return 0;
 }
 
+// Replaces this process with tvr-view: beside this program, else where the build put it, else
+// on PATH. Returns only when none could be run.
+int exec_viewer(char** argv) {
+  std::string self(4096, '\0');
+  const ssize_t n = readlink("/proc/self/exe", self.data(), self.size() - 1);
+  std::vector<std::string> tries;
+  if (n > 0) {
+    self.resize(size_t(n));
+    tries.push_back(self.substr(0, self.find_last_of('/') + 1) + "tvr-view");
+  }
+#ifdef TVR_VIEW_EXE
+  tries.push_back(TVR_VIEW_EXE);
+#endif
+  for (const std::string& t : tries) execv(t.c_str(), argv);
+  execvp("tvr-view", argv);
+  std::cerr << "tvr: view: cannot run tvr-view (" << std::strerror(errno)
+            << "); build it with `cmake --build build --target tvr-view`\n";
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "view") return exec_viewer(argv);
   try {
     return run(argc, argv);
   } catch (const tvr::UsageError& e) {

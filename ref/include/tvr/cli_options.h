@@ -23,7 +23,7 @@ struct UsageError : Error {
 };
 
 struct CliOptions {
-  std::string command;  // "render" or "slice"
+  std::string command;  // "render", "slice", or a command added with add_command ("view")
   std::string source;   // file name, or phantom spec when volume.phantom
   VolumeOptions volume;
   View view;
@@ -48,6 +48,10 @@ class CliParser {
   // An extra flag without a value.
   void add_switch(const std::string& flag, const std::string& help, std::function<void()> on_set);
 
+  // A further command that takes every render and slice flag and needs no output flag
+  // (tvr-view's "view"); shown first in the usage text.
+  void add_command(const std::string& name, const std::string& help);
+
   // argv[0] is the program name. Throws UsageError.
   CliOptions parse(int argc, const char* const* argv) const;
   // The arguments after the program name.
@@ -62,6 +66,7 @@ class CliParser {
   };
   std::string program_;
   std::vector<Extra> extras_;
+  std::vector<std::pair<std::string, std::string>> commands_;  // add_command: name, help
 };
 
 // Parsers of flag values, shared with the extra flags' callbacks; all throw UsageError naming

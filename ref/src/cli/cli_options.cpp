@@ -292,6 +292,8 @@ void CliParser::add_switch(const std::string& flag, const std::string& help, std
   extras_.push_back({flag, "", help, {}, std::move(on_set)});
 }
 
+void CliParser::add_command(const std::string& name, const std::string& help) { commands_.emplace_back(name, help); }
+
 CliOptions CliParser::parse(int argc, const char* const* argv) const {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
@@ -337,9 +339,14 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
   if (o.help) return o;
 
   // Command and source.
-  if (positional.empty()) throw UsageError("missing command: render or slice");
+  std::string command_names = "render or slice";
+  for (const auto& c : commands_) command_names = c.first + ", " + command_names;
+  if (positional.empty()) throw UsageError("missing command: " + command_names);
   o.command = positional[0];
-  if (o.command != "render" && o.command != "slice") throw UsageError("unknown command '" + o.command + "' (render or slice)");
+  bool extra_command = false;
+  for (const auto& c : commands_) extra_command |= o.command == c.first;
+  if (o.command != "render" && o.command != "slice" && !extra_command)
+    throw UsageError("unknown command '" + o.command + "' (" + command_names + ")");
   if (positional.size() > 2) throw UsageError("unexpected argument '" + positional[2] + "'");
   if (positional.size() == 2) {
     if (o.volume.phantom) throw UsageError("both a volume file '" + positional[1] + "' and --phantom given");
@@ -356,6 +363,7 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
   for (const auto& [name, value] : seen) {
     const Flag* f = find_flag(name);
     if (!f) continue;
+    if (extra_command) break;
     if (slice && f->scope == Scope::Render) throw UsageError(name + " is a render flag, not a slice flag");
     if (!slice && f->scope == Scope::Slice) throw UsageError(name + " is a slice flag, not a render flag");
   }
@@ -390,7 +398,7 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
   for (const char* g : {"--opacity-limit", "--tf"})
     if (seen.count(g) && m != Mode::Composite) throw UsageError(std::string(g) + " applies to --mode composite only");
   if (slice && o.slice.preset && o.slice.axes) throw UsageError("--preset and --axes both place the slice: use one");
-  if (o.out.empty() && o.depth_out.empty() && o.base_plane_out.empty() && !o.stats)
+  if (!extra_command && o.out.empty() && o.depth_out.empty() && o.base_plane_out.empty() && !o.stats)
     throw UsageError("nothing to do: give --out FILE (or --depth-out, --base-plane-out, --stats)");
 
   for (const auto& [x, value] : extra_calls) {
@@ -408,7 +416,9 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
 
 std::string CliParser::usage() const {
   std::ostringstream s;
-  s << "Usage: " << program_ << " render SOURCE [flags]\n"
+  s << "Usage: ";
+  for (const auto& c : commands_) s << program_ << " " << c.first << " SOURCE [flags]    " << c.second << "\n       ";
+  s << program_ << " render SOURCE [flags]\n"
     << "       " << program_ << " slice SOURCE [flags]\n"
     << "SOURCE: a volume file (raw, .nrrd/.nhdr, .mhd/.mha, .den) or --phantom NAME[:SIZE].\n"
     << "Flags (render: R, slice: S, both: no mark):\n";
