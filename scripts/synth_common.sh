@@ -16,6 +16,11 @@ synth_sources() {
   done
 }
 
+# A path relative to the working directory, for the yowasp tools: they run under WASI, where
+# /tmp is their own, so absolute paths inside the system's temporary folder do not reach the
+# files; relative ones do, wherever the tree is.
+wasi_rel() { realpath -m --relative-to="$PWD" "$1"; }
+
 # Fails with a message when the core is not complete yet.
 synth_check_core() {
   local f missing=0
