@@ -11,7 +11,7 @@ BRAIN    = data/brain.256x256x109
 N       ?= 1000
 SEED    ?= $(shell date +%s)
 
-.PHONY: all build deps data test test-fast lint sim wave synth gate demo bench soak help clean
+.PHONY: all build deps data test test-fast lint sim wave synth gate demo bench soak view help clean
 
 all: build
 
@@ -27,6 +27,8 @@ help:
 	@echo "make demo       render the engine CT and the MRI head (PNG files in $(OUT)/), RTL check"
 	@echo "make bench      cycle counts and software wall times, as tables"
 	@echo "make soak       N random frames (default 1000, SEED: default the time) on the RTL against the reference"
+	@echo "make view       the interactive viewer (tvr view) on the engine CT"
+	@echo "Each target builds only the programs it runs."
 
 deps:
 	@scripts/setup-deps.sh
@@ -50,26 +52,32 @@ test-fast: deps build
 lint: deps
 	@scripts/lint.sh
 
-sim: data build
+# Only the programs a target runs: cmake --build with --target.
+build_only = cmake --build $(BUILD) -j $(JOBS) --target
+
+sim: data $(BUILD)/CMakeCache.txt
+	$(build_only) tvr-sim
 	@mkdir -p $(OUT)
 	$(TVR_SIM) render $(ENGINE) --azimuth 30 --elevation 20 --mode firsthit --threshold 60 \
 	  --shading phong --viewport 256x256 --out $(OUT)/sim-engine.png
 	@echo "sim: RTL image $(OUT)/sim-engine.png (reference and diff images beside it on a mismatch)"
 
-wave: build
+wave: $(BUILD)/CMakeCache.txt
+	$(build_only) tvr-sim
 	@scripts/wave.sh $(BUILD) $(OUT)
 
 synth:
 	@scripts/setup-deps.sh --synth
 	@scripts/synth.sh
 
-gate: data build
+gate: data $(BUILD)/CMakeCache.txt
 	@scripts/gate_check.sh $(BUILD)
 
-demo: data build
-	@scripts/demo.sh $(BUILD) $(OUT)
+demo: data
+	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/demo.sh $(BUILD) $(OUT)
 
-bench: data build
+bench: data $(BUILD)/CMakeCache.txt
+	$(build_only) tvr tvr-sim tvr-sim-p1 tvr-sim-lite
 	@scripts/bench.sh $(BUILD)
 
 soak: data $(BUILD)/CMakeCache.txt
@@ -77,6 +85,10 @@ soak: data $(BUILD)/CMakeCache.txt
 	@mkdir -p $(OUT)
 	bash -o pipefail -c '$(BUILD)/tb/tvr-soak --frames $(N) --seed $(SEED) | tee $(OUT)/soak.log'
 	@echo "soak: log in $(OUT)/soak.log"
+
+view: data $(BUILD)/CMakeCache.txt
+	$(build_only) tvr tvr-view
+	$(TVR) view $(ENGINE) --azimuth 30 --elevation 20 --threshold 80 --shading phong
 
 clean:
 	rm -rf $(BUILD)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # make demo: renders the engine CT (first-hit + Phong, composite, at an oblique angle) and the
 # MRI head (MIP) with the reference renderer, then runs the engine frame through the RTL
-# (Verilator) and checks it against the reference pixel for pixel.
-#   scripts/demo.sh BUILD_DIR OUT_DIR
+# (Verilator) and checks it against the reference pixel for pixel. It builds what each step
+# runs, in that order (configure if needed, tvr, the pictures, tvr-sim, the RTL check), and
+# prints the time of each step, so the software pictures come before the Verilator build.
+#   scripts/demo.sh BUILD_DIR OUT_DIR       (CMAKE_FLAGS, JOBS: as the Makefile's)
 set -euo pipefail
 build=${1:-build}
 out=${2:-out}
@@ -11,14 +13,29 @@ tvr="$build/ref/tvr"
 sim="$build/tb/tvr-sim"
 engine="$root/data/engine.256x256x110"
 brain="$root/data/brain.256x256x109"
+jobs=${JOBS:-$(nproc)}
 mkdir -p "$out"
 
-for f in "$tvr" "$sim"; do
-  [ -x "$f" ] || { echo "demo: $f is missing; run 'make' first" >&2; exit 1; }
-done
 for f in "$engine" "$brain"; do
   [ -f "$f" ] || { echo "demo: $f is missing; run scripts/fetch-data.sh" >&2; exit 1; }
 done
+
+t_start=$(date +%s)
+t_step=$t_start
+step_done() {  # what
+  local now; now=$(date +%s)
+  echo "demo: $1: $((now - t_step)) s (since the start: $((now - t_start)) s)"
+  t_step=$now
+}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  mkdir -p "$build"
+  # shellcheck disable=SC2086  # CMAKE_FLAGS is a list of flags
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release ${CMAKE_FLAGS:-} > "$build/configure.log" 2>&1 ||
+    { cat "$build/configure.log"; exit 1; }
+  step_done "configured $build (log $build/configure.log)"
+fi
+cmake --build "$build" -j "$jobs" --target tvr
+step_done "built tvr"
 
 engine_view=(--azimuth 40 --elevation 25 --viewport 512x512)
 run() { echo "+ ${*#$root/}"; "$@"; }
@@ -31,10 +48,15 @@ run "$tvr" render "$engine" "${engine_view[@]}" --mode composite --tf ct-bone \
 run "$tvr" render "$brain" --vpn 0.3,0,1 --vup 0,-1,0 --viewport 512x512 --mode mip \
   --out "$out/brain-mip.png" --stats
 
+step_done "software pictures"
+
 echo "demo: RTL run of the engine CT (tvr-sim, Verilator)"
+cmake --build "$build" -j "$jobs" --target tvr-sim
+step_done "built tvr-sim"
 run "$sim" render "$engine" --azimuth 40 --elevation 25 --viewport 256x256 --mode firsthit \
   --threshold 80 "${phong[@]}" --smooth 3,30 --out "$out/engine-rtl.png"
 
+step_done "RTL check"
 echo
 echo "demo: images written:"
 for f in engine-phong engine-composite brain-mip engine-rtl; do echo "  $out/$f.png"; done
