@@ -19,6 +19,7 @@ done
 
 debs=(build-essential cmake pkg-config verilator libopenimageio-dev openimageio-tools
       libglm-dev catch2 zlib1g-dev ca-certificates yosys python3 python3-pip
+      libsdl2-dev libimgui-dev xvfb xauth python3-matplotlib python3-venv  # tvr view, its test, the charts, FuseSoC
       libvolpack1-dev  # the VolPack renderer make bench compares against
       libgdcm-dev libnifti2-dev
       libgdcm-tools dcmtk python3-numpy python3-nibabel)  # the last four write the reader tests' files
@@ -60,5 +61,15 @@ if [ "${#pmissing[@]}" -gt 0 ]; then
   fi
 else
   echo "setup-deps: PyPI tools present (${#pips[@]} checked)"
+fi
+# FuseSoC and edalize (pinned) as wheels, for tests/fusesoc: it installs them into a new
+# virtual environment without the network.
+wheels="$HOME/.cache/tvr/wheels"
+if ! ls "$wheels"/fusesoc-2.4-*.whl "$wheels"/edalize-0.6.0-*.whl > /dev/null 2>&1; then
+  echo "setup-deps: FuseSoC 2.4 and edalize 0.6.0 wheels into $wheels"
+  mkdir -p "$wheels"
+  /usr/bin/python3 -m pip wheel -q -w "$wheels" fusesoc==2.4 edalize==0.6.0
+else
+  echo "setup-deps: FuseSoC wheels present ($wheels)"
 fi
 echo "setup-deps: done"
