@@ -18,9 +18,11 @@ mkdir -p "$SYN_OUT"
 log="$SYN_OUT/synth.log"
 : > "$log"
 
+source "$ROOT/scripts/progress.sh"
+# One flow; on a terminal a status line shows its time and current step.
 run() {
   echo "synth: $*" | tee -a "$log"
-  "$@" --timeout "$tmo" >> "$log" 2>&1 || echo "synth:   (failed or did not fit: see its result.txt)" | tee -a "$log"
+  with_progress "$log" "$@" --timeout "$tmo" || echo "synth:   (failed or did not fit: see its result.txt)" | tee -a "$log"
 }
 
 run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 32768 --freq 18

@@ -25,6 +25,7 @@ struct SimOptions {
   bool scan_first = true;       // leaping render: CTRL.SCAN before START (else the core scans)
   std::vector<tvr::RegWrite> extra_writes;  // after the configuration, before START
   std::vector<uint32_t> read_back;          // registers read after the writes, before START
+  bool progress = false;        // a progress line on stderr while the frame runs (for a terminal)
 };
 
 // Counter registers in the order of the map (CNT_CYCLES .. CNT_PIXELS).

@@ -2,6 +2,7 @@
 // memory model (mem_model.h), AXI4-Lite driver (axil_write/axil_read), stream capture with
 // back-pressure and protocol checks, trace window (harness.h). Included once per build.
 #pragma once
+#include <cstdio>
 #include <random>
 #include <sstream>
 
@@ -55,13 +56,18 @@ class SimRun {
       if (cfg_.op == tvr::Op::Render && cfg_.leap && opt_.scan_first) scan();
       const uint64_t start = h_.cycle();
       axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+      const size_t frame_pixels = size_t(cfg_.out_w) * cfg_.out_h;
       while (!t.irq_o) {
+        if (opt_.progress && ((h_.cycle() - start) & 0x3FFFF) == 0)
+          std::fprintf(stderr, "\r  %.1f M cycles, %zu of %zu pixels out (%.0f %%)\033[K", (h_.cycle() - start) / 1e6,
+                       pixels_.size(), frame_pixels, 100.0 * double(pixels_.size()) / double(frame_pixels));
         if (h_.cycle() - start > limit_) {
           fail("hang: no DONE within the cycle limit of " + std::to_string(limit_) + " cycles (override with --cycle-limit)");
           break;
         }
         cycle();
       }
+      if (opt_.progress) std::fprintf(stderr, "\r\033[K");
       for (int i = 0; i < 4; ++i) cycle();  // a pixel after DONE would be an error
       r.status = axil_read(tvr::reg::kStatus);
       r.error_code = tvr::reg::status_error_code(r.status);

@@ -4,6 +4,8 @@
 // reference in the same process and compares pixel for pixel (rgba and depth). Prints the
 // cycles, samples per cycle and every counter. Exit 0: identical; 1: mismatch, hang or error;
 // 2: command-line error. Twin: ref/cli/tvr.cpp. Flags: tb/README.md.
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -107,6 +109,7 @@ int run(int argc, char** argv) {
   parser.add_switch("--no-compare", "run only the RTL (no reference render, no comparison)", [&] { no_compare = true; });
 
   const tvr::CliOptions o = parser.parse(argc, argv);
+  sim.progress = isatty(STDERR_FILENO);  // quiet in a log
   if (o.help) {
     std::cout << parser.usage();
     return 0;
