@@ -8,7 +8,10 @@
 #   3. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
 #      projection it has (no compositing), 32x32, nearest warp, no leaping (it has no sample
 #      counter: cycles only).
-# Writes BUILD/bench/software.txt, BUILD/bench/volpack.txt, BUILD/bench/rtl.txt, BUILD/bench/lite.txt and
+#   4. RTL samples per cycle against memory latency (engine, P = 4, first hit and MIP);
+#   5. the charts (scripts/bench_plots.py, Debian's matplotlib): BUILD/bench/*.png.
+# Writes BUILD/bench/software.txt, BUILD/bench/volpack.txt, BUILD/bench/rtl.txt (and rtl.csv,
+# every counter), BUILD/bench/latency.txt, BUILD/bench/lite.txt and
 # BUILD/bench/cycles.txt (the engine frames' cycles, read by make synth for frames per second:
 # "engine" for the full core, "engine/12" for the reduced one).
 #   scripts/bench.sh [BUILD_DIR]      BENCH_QUICK=1: the RTL table for the engine only;
@@ -119,6 +122,7 @@ sim_row() {  # dataset file view-array-name mode P leap
           "${extra[@]}" --out "$tmp/s.png") || { echo "bench: tvr-sim failed:"; echo "$log"; exit 1; } >&2
   t1=$(date +%s.%N)
   local cycles samples spc status
+  counter_csv "$name,$mode,$p,$leap,0" "$log" >> "$dir/rtl.csv.new"
   cycles=$(awk '$1 == "cycles" {print $2}' <<<"$log")
   samples=$(awk '$1 == "samples" {print $2}' <<<"$log")
   spc=$(awk '$1 == "samples/cycle" {print $2}' <<<"$log")
@@ -131,6 +135,16 @@ sim_row() {  # dataset file view-array-name mode P leap
     echo "engine mode=firsthit-phong viewport=256x256 P=$p leap=on cycles=$cycles" >>"$dir/cycles.txt.new"
   fi
 }
+# One CSV row of a tvr-sim log: KEY_FIELDS, then the rtl column of every counter and the scan.
+counter_csv() {  # key-fields log
+  awk -v key="$1" '
+    $1 ~ /^(cycles|samples|leaps|leap_steps|early_term|bundles|stall_req|stall_rsp|stall_out|pixels)$/ { v[$1] = $2 }
+    $1 == "brick" && $2 == "scan" { scan = $3 }
+    END { printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", key, v["cycles"], v["samples"], v["leaps"], v["leap_steps"],
+          v["early_term"], v["bundles"], v["stall_req"], v["stall_rsp"], v["stall_out"], v["pixels"], scan + 0 }' <<<"$2"
+}
+csv_head="volume,mode,P,leap,mem_latency,cycles,samples,leaps,leap_steps,early_term,bundles,stall_req,stall_rsp,stall_out,pixels,scan_cycles"
+echo "$csv_head" > "$dir/rtl.csv.new"
 : >"$dir/cycles.txt.new"
 {
   printf "%-7s %-15s %2s %-4s %10s %10s %8s %10s  %s\n" volume mode P leap cycles samples "smp/cyc" "cyc/s sim" check
@@ -144,6 +158,27 @@ sim_row() {  # dataset file view-array-name mode P leap
     done
   done
 } | tee "$dir/rtl.txt"
+mv "$dir/rtl.csv.new" "$dir/rtl.csv"
+
+echo
+echo "== RTL (tvr-sim), samples per cycle against memory latency: engine CT, P = 4, 256x256 =="
+lats=(0 2 4 8 16 32); [ "${BENCH_QUICK:-0}" = 1 ] && lats=(0 8 32)
+echo "$csv_head" > "$dir/latency.csv.new"
+{
+  printf "%-15s %8s %10s %10s %8s  %s\n" mode latency cycles samples "smp/cyc" check
+  for m in firsthit-phong mip; do
+    for lat in "${lats[@]}"; do
+      # shellcheck disable=SC2046
+      log=$("$build/tb/tvr-sim" render "$engine" "${view_engine[@]}" --viewport 256x256 $(mode_args "$m") \
+              --mem-latency "$lat" --out "$tmp/m.png") || { echo "bench: tvr-sim failed:"; echo "$log"; exit 1; } >&2
+      counter_csv "engine,$m,4,on,$lat" "$log" >> "$dir/latency.csv.new"
+      printf "%-15s %8s %10s %10s %8s  %s\n" "$m" "$lat" "$(awk '$1 == "cycles" {print $2}' <<<"$log")" \
+        "$(awk '$1 == "samples" {print $2}' <<<"$log")" "$(awk '$1 == "samples/cycle" {print $2}' <<<"$log")" \
+        "$(grep -q PASS <<<"$log" && echo PASS || echo FAIL)"
+    done
+  done
+} | tee "$dir/latency.txt"
+mv "$dir/latency.csv.new" "$dir/latency.csv"
 
 echo
 echo "== RTL, the iCE40 board's core (tvr-sim-lite): engine CT / 12 (22x22x10), 32x32, nearest warp, no leaping =="
@@ -163,5 +198,9 @@ echo "== RTL, the iCE40 board's core (tvr-sim-lite): engine CT / 12 (22x22x10), 
   done
 } | tee "$dir/lite.txt"
 mv "$dir/cycles.txt.new" "$dir/cycles.txt"
+
 echo
-echo "bench: tables in $dir/software.txt, $dir/volpack.txt, $dir/rtl.txt and $dir/lite.txt; engine cycles for make synth in $dir/cycles.txt"
+echo "== charts =="
+/usr/bin/python3 "$root/scripts/bench_plots.py" "$dir" || echo "bench: no charts (scripts/setup-deps.sh installs python3-matplotlib)" >&2
+echo
+echo "bench: tables in $dir/software.txt, $dir/volpack.txt, $dir/rtl.txt, $dir/latency.txt and $dir/lite.txt (counters: rtl.csv, latency.csv); charts $dir/*.png; engine cycles for make synth in $dir/cycles.txt"
