@@ -17,6 +17,10 @@ ls "$wheels"/fusesoc-2.4-*.whl "$wheels"/edalize-0.6.0-*.whl > /dev/null 2>&1 ||
 
 rm -rf "$work"
 mkdir -p "$work"
+touch "$work/FUSESOC_IGNORE"   # `fusesoc --cores-root .` in the tree does not look in here
+# The broken copy of the core lives outside the tree, so no core library search finds it.
+mutant=$(mktemp -d)
+trap 'rm -rf "$mutant"' EXIT
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
 "$py" -m venv "$work/venv"
@@ -67,12 +71,11 @@ grep -q -- '--lint-only' "$work/build/tvr_0.1.0/lint-verilator/Makefile" || { ec
 echo "fusesoc_check: PASS: fusesoc run --target lint ::tvr (verilator --lint-only -Wall tvr_top)"
 
 # 3. It can fail: an unused signal in a copy of the core.
-mkdir -p "$work/mutant"
-cp -r "$src/rtl" "$src/constraints" "$src/tvr.core" "$work/mutant/"
-mkdir -p "$work/mutant/tb" "$work/mutant/ref"
-cp -r "$src/tb/." "$work/mutant/tb/"; cp -r "$src/ref/src" "$src/ref/include" "$work/mutant/ref/"
-sed -i 's/^endmodule/  logic fusesoc_check_q;\n  assign fusesoc_check_q = rst_ni;\nendmodule/' "$work/mutant/rtl/tvr_top.sv"
-if (cd "$work" && "$fusesoc" --cores-root "$work/mutant" run --build-root "$work/build-mutant" --target lint ::tvr > mutant.log 2>&1); then
+cp -r "$src/rtl" "$src/constraints" "$src/tvr.core" "$mutant/"
+mkdir -p "$mutant/tb" "$mutant/ref"
+cp -r "$src/tb/." "$mutant/tb/"; cp -r "$src/ref/src" "$src/ref/include" "$mutant/ref/"
+sed -i 's/^endmodule/  logic fusesoc_check_q;\n  assign fusesoc_check_q = rst_ni;\nendmodule/' "$mutant/rtl/tvr_top.sv"
+if (cd "$work" && "$fusesoc" --cores-root "$mutant" run --build-root "$work/build-mutant" --target lint ::tvr > mutant.log 2>&1); then
   echo "fusesoc_check: FAIL: the lint target passed a tvr_top with an unused signal"; exit 1
 fi
 grep -q 'UNUSED' "$work/mutant.log" || { echo "fusesoc_check: FAIL: no UNUSED warning for the mutant"; tail "$work/mutant.log"; exit 1; }
