@@ -59,8 +59,9 @@ class SimRun {
       const size_t frame_pixels = size_t(cfg_.out_w) * cfg_.out_h;
       while (!t.irq_o) {
         if (opt_.progress && ((h_.cycle() - start) & 0x3FFFF) == 0)
-          std::fprintf(stderr, "\r  %.1f M cycles, %zu of %zu pixels out (%.0f %%)\033[K", (h_.cycle() - start) / 1e6,
-                       pixels_.size(), frame_pixels, 100.0 * double(pixels_.size()) / double(frame_pixels));
+          std::fprintf(stderr, "\r  %.1f M cycles, %.1f M voxel reads, %zu of %zu pixels out (%.0f %%)\033[K",
+                       (h_.cycle() - start) / 1e6, mem_.requests() / 1e6, pixels_.size(), frame_pixels,
+                       100.0 * double(pixels_.size()) / double(frame_pixels));
         if (h_.cycle() - start > limit_) {
           fail("hang: no DONE within the cycle limit of " + std::to_string(limit_) + " cycles (override with --cycle-limit)");
           break;
