@@ -7,8 +7,8 @@
 #      errors, no latches, and no warning but the expected kind (EXPECTED_WARNINGS below).
 # Prints one line per check and a summary; exit 1 if any check failed.
 #   scripts/lint.sh [--verilator | --yosys | --yosys-current] [--log-dir DIR]
-#   (--yosys-current: only the current Yosys; tests/lint_anywhere.sh runs it from a copy of the
-#   tree in the system's temporary folder)
+#   (--yosys-current: only the current Yosys. ctest lint/yosys runs --yosys through
+#   tests/lint_anywhere.sh, from a copy of the tree in the system's temporary folder)
 set -uo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"

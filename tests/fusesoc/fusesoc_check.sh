@@ -30,7 +30,7 @@ echo "fusesoc_check: $("$fusesoc" --version | head -1) in a new venv ($work/venv
 
 # 1. File lists.
 "$work/venv/bin/python" - "$src" <<'PY'
-import os, sys, yaml
+import os, re, sys, yaml
 src = sys.argv[1]
 core = yaml.safe_load(open(os.path.join(src, "tvr.core")).read().split("\n", 1)[1])
 def names(fs):
@@ -52,7 +52,13 @@ if rtl != flist("rtl/rtl.f"): bad.append("fileset rtl differs from rtl/rtl.f (or
 if names("board") != flist("rtl/board/board.f"): bad.append("fileset board differs from rtl/board/board.f")
 cpp = {n for n in names("testbench") if n.endswith(".cpp")}
 want = {os.path.relpath(os.path.join(r, f), src) for r, _, fs in os.walk(os.path.join(src, "ref/src")) for f in fs if f.endswith(".cpp")}
-want |= {"tb/tvr_sim.cpp", "tb/sim.cpp", "tb/sim_p4.cpp", "tb/mem_model.cpp"}
+# tvr-sim: tb/tvr_sim.cpp and the tvr_sim library of tb/CMakeLists.txt without the P = 1 build.
+lib = re.search(r"add_library\(tvr_sim STATIC ([^)]*)\)", open(os.path.join(src, "tb/CMakeLists.txt")).read())
+want |= {"tb/tvr_sim.cpp"} | {"tb/" + f for f in lib.group(1).split() if f != "sim_p1.cpp"}
+hdr = {n for n in names("testbench") if n.endswith(".h")}
+want_h = {os.path.relpath(os.path.join(r, f), src) for d in ("tb", "ref/include", "ref/src")
+          for r, _, fs in os.walk(os.path.join(src, d)) for f in fs if f.endswith(".h")}
+if hdr != want_h: bad.append("fileset testbench headers: missing %s, extra %s" % (sorted(want_h - hdr), sorted(hdr - want_h)))
 if cpp != want: bad.append("fileset testbench: missing %s, extra %s" % (sorted(want - cpp), sorted(cpp - want)))
 for fs in core["filesets"].values():
     for f in fs["files"]:

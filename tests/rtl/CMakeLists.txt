@@ -15,7 +15,10 @@ endforeach()
 # Lint as tests (the same script as `make lint`).
 add_test(NAME lint/verilator COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint.sh --verilator
          --log-dir ${CMAKE_BINARY_DIR}/lint)
-add_test(NAME lint/yosys COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint.sh --yosys --log-dir ${CMAKE_BINARY_DIR}/lint)
+# Yosys from a copy of the tree in the system's temporary folder (tests/lint_anywhere.sh): the
+# yowasp (WASI) run must reach the files from wherever a clone lives.
+add_test(NAME lint/yosys COMMAND ${CMAKE_SOURCE_DIR}/tests/lint_anywhere.sh ${CMAKE_SOURCE_DIR} --yosys
+         --log-dir ${CMAKE_BINARY_DIR}/lint)
 set_tests_properties(lint/verilator PROPERTIES LABELS "rtl;lint" TIMEOUT 1200)
 # A generic synthesis of the whole core takes minutes: [slow].
 set_tests_properties(lint/yosys PROPERTIES LABELS "rtl;lint;slow" TIMEOUT 3600)
