@@ -78,6 +78,7 @@ demo: data
 
 bench: data $(BUILD)/CMakeCache.txt
 	$(build_only) tvr tvr-sim tvr-sim-p1 tvr-sim-lite
+	@if cmake --build $(BUILD) --target help | grep -qw volpack_bench; then $(build_only) volpack_bench; fi
 	@scripts/bench.sh $(BUILD)
 
 soak: data $(BUILD)/CMakeCache.txt
