@@ -57,7 +57,7 @@ Frame render_state(const Session& session, const ViewerState& state) {
       if (r.status & tvr::reg::kStatusError)
         throw tvr::Error("RTL: the core ended the frame with error code " + std::to_string(r.error_code));
       f.cycles = r.counters.cycles;
-      const tvr::FrameResult ref = tvr::render_frame(cfg, session.volume, o.threads);
+      const tvr::FrameResult ref = session.renderer->render(cfg);
       f.exact = tvr_tb::first_difference(r.image, ref.image) ? 0 : 1;
       std::snprintf(line, sizeof line, "\nRTL: %llu cycles, %llu samples (%.2f per cycle)",
                     (unsigned long long)r.counters.cycles, (unsigned long long)r.counters.samples,
@@ -68,7 +68,7 @@ Frame render_state(const Session& session, const ViewerState& state) {
       throw tvr::Error("--rtl: this build has no Verilated core (configure with TVR_BUILD_RTL=ON)");
 #endif
     } else {
-      const tvr::FrameResult r = tvr::render_frame(cfg, session.volume, o.threads);
+      const tvr::FrameResult r = session.renderer->render(cfg);
       f.ms = ms_since(t0);
       if (cfg.op == tvr::Op::Render) {
         std::snprintf(line, sizeof line, "\n%llu samples, %llu bricks leaped", (unsigned long long)r.stats.samples,

@@ -1,11 +1,14 @@
-// One frame of the viewer: the state's command line rendered by the reference (tvr::render_frame)
-// or, with --rtl, by the Verilated tvr_top (tvr_tb::sim_frame) and checked against the reference.
+// One frame of the viewer: the state's command line rendered by the reference's fast path
+// (tvr::FastRenderer, the volume prepared once for every frame; the same bytes as the stage
+// model) or, with --rtl, by the Verilated tvr_top (tvr_tb::sim_frame) and checked against it.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "tvr/base_plane.h"
+#include "tvr/fast_renderer.h"
 #include "tvr/volume.h"
 #include "viewer_state.h"
 
@@ -16,6 +19,7 @@ struct Session {
   std::string source;
   FlagList flags;  // the user's
   bool rtl = false;
+  std::unique_ptr<tvr::FastRenderer> renderer;  // made for `volume` once it is loaded; one user at a time
 };
 
 struct Frame {

@@ -301,6 +301,7 @@ int run(int argc, char** argv) {
   if (vo.rtl && !viewport_given) session.flags.emplace_back("--viewport", "128x128");
   const int scale = vo.scale ? vo.scale : vo.rtl ? 2 : 1;
   session.volume = tvr::load_source(o);
+  session.renderer = std::make_unique<tvr::FastRenderer>(session.volume, o.threads);
 
   ViewerState state = tvr_view::initial_state(o, session.flags);
   const std::vector<std::string> tfs = tvr::tf_preset_names();
