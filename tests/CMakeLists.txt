@@ -31,3 +31,16 @@ if(TVR_BUILD_RTL)
            $<TARGET_FILE:tvr-view> ${TVR_DATA_DIR} ${CMAKE_BINARY_DIR}/view-test-rtl --rtl)
   set_tests_properties(viewer/screenshot-rtl PROPERTIES LABELS rtl TIMEOUT 900)
 endif()
+
+# Every command shown in a README runs (examples), names only real flags (synopses) or real
+# make targets, and the README's help block is `tvr --help` (tests/docs/readme_commands.py).
+set(_readme_bins --bin tvr=$<TARGET_FILE:tvr>)
+foreach(_prog tvr-sim tvr-soak)
+  if(TARGET ${_prog})
+    list(APPEND _readme_bins --bin ${_prog}=$<TARGET_FILE:${_prog}>)
+  endif()
+endforeach()
+add_test(NAME docs/readme-commands
+         COMMAND ${TVR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py --top ${CMAKE_SOURCE_DIR}
+                 --data ${TVR_DATA_DIR} --scratch ${CMAKE_CURRENT_BINARY_DIR}/readme-commands ${_readme_bins})
+set_tests_properties(docs/readme-commands PROPERTIES TIMEOUT 900)

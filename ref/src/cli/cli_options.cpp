@@ -420,7 +420,8 @@ std::string CliParser::usage() const {
   for (const auto& c : commands_) s << program_ << " " << c.first << " SOURCE [flags]    " << c.second << "\n       ";
   s << program_ << " render SOURCE [flags]\n"
     << "       " << program_ << " slice SOURCE [flags]\n"
-    << "SOURCE: a volume file (raw, .nrrd/.nhdr, .mhd/.mha, .den) or --phantom NAME[:SIZE].\n"
+    << "SOURCE: a volume file (raw, .nrrd/.nhdr, .mhd/.mha, .den, .nii/.nii.gz/.hdr/.img), a DICOM series\n"
+    << "        (its directory or one of its files) or --phantom NAME[:SIZE].\n"
     << "Flags (render: R, slice: S, both: no mark):\n";
   auto line = [&s](const std::string& flag, const std::string& metavar, const char* mark, const std::string& help) {
     std::string head = "  " + flag + (metavar.empty() ? "" : " " + metavar);
