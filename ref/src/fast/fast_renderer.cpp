@@ -52,7 +52,10 @@ struct Frame {
   uint32_t nba, nbb;                // bricks along a, b (and k)
   std::vector<uint8_t> bmin, bmax;  // brick min/max in (a, b, k) brick order
   std::vector<uint8_t> bempty;      // firsthit, average, composite: the brick is empty
-  std::array<uint32_t, 256> qa{}, qr{}, qg{}, qb{};  // composite: q8 of alpha, r, g, b
+  struct Q8 {
+    uint16_t a, r, g, b;
+  };
+  std::array<Q8, 256> q8{};  // composite: q8 of the TF entry's alpha, r, g, b
 
   Frame(const FrameConfig& c, const BrickMap& bricks, const uint8_t* voxels) : cfg(c), vox(voxels) {
     const Axes ax(cfg.k_axis);
@@ -108,10 +111,8 @@ struct Frame {
         }
     for (int v = 0; v < 256; ++v) {
       const uint32_t e = cfg.tf[size_t(v)];
-      qr[size_t(v)] = Compositor::q8(e & 255u);
-      qg[size_t(v)] = Compositor::q8((e >> 8) & 255u);
-      qb[size_t(v)] = Compositor::q8((e >> 16) & 255u);
-      qa[size_t(v)] = Compositor::q8(e >> 24);
+      q8[size_t(v)] = {uint16_t(Compositor::q8(e >> 24)), uint16_t(Compositor::q8(e & 255u)),
+                       uint16_t(Compositor::q8((e >> 8) & 255u)), uint16_t(Compositor::q8((e >> 16) & 255u))};
     }
   }
 };
@@ -154,13 +155,13 @@ inline void sample(const Frame& f, Lane& l, uint32_t v, uint32_t s, uint32_t& no
       l.hit_s = int32_t(s);
     }
   } else {
-    const uint32_t qa = f.qa[v];
-    if (qa != 0) {  // alpha 0 adds nothing
+    const Frame::Q8 q = f.q8[v];
+    if (q.a != 0) {  // alpha 0 adds nothing
       if (l.hit_s == kNoHit) l.hit_s = int32_t(s);
-      const uint32_t w = ((65536u - l.acc_a) * qa) >> 8;
-      l.acc_r += (w * f.qr[v]) >> 8;
-      l.acc_g += (w * f.qg[v]) >> 8;
-      l.acc_b += (w * f.qb[v]) >> 8;
+      const uint32_t w = ((65536u - l.acc_a) * q.a) >> 8;
+      l.acc_r += (w * q.r) >> 8;
+      l.acc_g += (w * q.g) >> 8;
+      l.acc_b += (w * q.b) >> 8;
       l.acc_a += w;
     }
     if (l.acc_a >= f.cfg.opacity_limit) {
@@ -405,7 +406,10 @@ void shade(const FrameConfig& cfg, const Volume& vol, ThreadPool& pool, BasePlan
   bp = std::move(out);
 }
 
-// warp_image with the map evaluated by increments along each row, rows on the pool.
+// warp_image with the map evaluated by increments along each row, rows on the pool. The
+// base plane's rgba and depth are copied into planes with a border of one background pixel:
+// a tap within the border needs no bounds check, and a bilinear footprint that does not fit
+// in the bordered plane lies wholly outside the base plane (four background taps, rgba 0).
 Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
   if (cfg.out_w < 1 || cfg.out_w > 1024 || cfg.out_h < 1 || cfg.out_h > 1024)
     throw Error("warp: viewport " + std::to_string(cfg.out_w) + "x" + std::to_string(cfg.out_h) + " is out of range (1..1024 each)");
@@ -414,33 +418,45 @@ Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
   img.h = int(cfg.out_h);
   img.rgba.resize(size_t(img.w) * img.h);
   img.depth.resize(size_t(img.w) * img.h);
-  const BpPixel bg{};
-  const int64_t w = bp.w, h = bp.h;
-  auto tap = [&](int64_t c, int64_t r) -> const BpPixel& {
-    return (uint64_t(c) >= uint64_t(w) || uint64_t(r) >= uint64_t(h)) ? bg : bp.px[size_t(r * w + c)];
-  };
+  const int64_t w = bp.w, h = bp.h, pw = w + 2, ph = h + 2;
+  std::vector<uint32_t> rgba(size_t(pw * ph), 0);
+  std::vector<uint16_t> depth(size_t(pw * ph), kNoDepth);
+  for (int64_t r = 0; r < h; ++r)
+    for (int64_t c = 0; c < w; ++c) {
+      const BpPixel& p = bp.px[size_t(r * w + c)];
+      rgba[size_t((r + 1) * pw + c + 1)] = p.rgba;
+      depth[size_t((r + 1) * pw + c + 1)] = p.depth;
+    }
   const int64_t m00 = cfg.warp_m[0], m01 = cfg.warp_m[1], m10 = cfg.warp_m[2], m11 = cfg.warp_m[3];
   pool.run(size_t(img.h), [&](size_t row, int) {
     const int64_t y = int64_t(row);
     int64_t u = int64_t(cfg.warp_t[0]) + m01 * y, v = int64_t(cfg.warp_t[1]) + m11 * y;
-    uint32_t* rgba = &img.rgba[size_t(y) * img.w];
-    uint16_t* depth = &img.depth[size_t(y) * img.w];
+    uint32_t* out_rgba = &img.rgba[size_t(y) * img.w];
+    uint16_t* out_depth = &img.depth[size_t(y) * img.w];
     for (int x = 0; x < img.w; ++x, u += m00, v += m10) {
-      const BpPixel& near = tap((u + (1 << 15)) >> 16, (v + (1 << 15)) >> 16);
-      depth[x] = near.depth;
+      const int64_t nc = ((u + (1 << 15)) >> 16) + 1, nr = ((v + (1 << 15)) >> 16) + 1;  // bordered plane
+      const bool near_in = uint64_t(nc) < uint64_t(pw) && uint64_t(nr) < uint64_t(ph);
+      const size_t near = size_t(nr * pw + nc);
+      out_depth[x] = near_in ? depth[near] : kNoDepth;
       if (!cfg.bilinear) {
-        rgba[x] = near.rgba;
+        out_rgba[x] = near_in ? rgba[near] : 0;
         continue;
       }
-      const int64_t c0 = u >> 16, r0 = v >> 16, fx = (u >> 8) & 255, fy = (v >> 8) & 255;
-      const uint32_t p0 = tap(c0, r0).rgba, p1 = tap(c0 + 1, r0).rgba, p2 = tap(c0, r0 + 1).rgba, p3 = tap(c0 + 1, r0 + 1).rgba;
-      const int64_t w0 = (256 - fx) * (256 - fy), w1 = fx * (256 - fy), w2 = (256 - fx) * fy, w3 = fx * fy;
+      const int64_t c0 = (u >> 16) + 1, r0 = (v >> 16) + 1;
+      if (uint64_t(c0) >= uint64_t(pw - 1) || uint64_t(r0) >= uint64_t(ph - 1)) {
+        out_rgba[x] = 0;
+        continue;
+      }
+      const uint32_t* q = &rgba[size_t(r0 * pw + c0)];
+      const uint32_t p0 = q[0], p1 = q[1], p2 = q[pw], p3 = q[pw + 1];
+      const uint32_t fx = uint32_t(u >> 8) & 255, fy = uint32_t(v >> 8) & 255;
+      const uint32_t w0 = (256 - fx) * (256 - fy), w1 = fx * (256 - fy), w2 = (256 - fx) * fy, w3 = fx * fy;
       uint32_t o = 0;
       for (int ch = 0; ch < 32; ch += 8) {
-        const int64_t s = w0 * ((p0 >> ch) & 255) + w1 * ((p1 >> ch) & 255) + w2 * ((p2 >> ch) & 255) + w3 * ((p3 >> ch) & 255);
-        o |= uint32_t((s + (1 << 15)) >> 16) << ch;
+        const uint32_t s = w0 * ((p0 >> ch) & 255) + w1 * ((p1 >> ch) & 255) + w2 * ((p2 >> ch) & 255) + w3 * ((p3 >> ch) & 255);
+        o |= ((s + (1u << 15)) >> 16) << ch;
       }
-      rgba[x] = o;
+      out_rgba[x] = o;
     }
   });
   return img;
