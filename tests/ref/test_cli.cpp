@@ -39,10 +39,11 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// Runs the tvr binary; a run longer than a minute is killed (exit code 124: a hang).
-Run tvr_run(const std::string& args) {
+// Runs the tvr binary (env: NAME=value words before it); a run longer than a minute is killed
+// (exit code 124: a hang).
+Run tvr_run(const std::string& args, const std::string& env = "") {
   const auto out = tmp_dir() / "stdout.txt", err = tmp_dir() / "stderr.txt";
-  const std::string cmd = std::string("timeout 60 '") + TVR_TVR_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const std::string cmd = env + " timeout 60 '" + TVR_TVR_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int st = std::system(cmd.c_str());
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
 }
@@ -269,4 +270,23 @@ TEST_CASE("cli: the tvr binary's exit codes, messages and outputs", "[ref]") {
   r = tvr_run("--help");
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("--opacity-limit"));
+}
+
+TEST_CASE("cli: an image I/O plugin that cannot be loaded is a clear error", "[ref]") {
+  const std::string out = (tmp_dir() / "no_plugin.png").string();
+  const std::string not_elf = (tmp_dir() / "not_a_plugin.so").string();
+  std::ofstream(not_elf) << "not a shared library\n";
+  for (const std::string& plugin : {(tmp_dir() / "no_such_plugin.so").string(), not_elf}) {
+    INFO(plugin);
+    std::filesystem::remove(out);
+    const std::string env = "TVR_IMAGE_IO_PLUGIN='" + plugin + "'";
+    Run r = tvr_run("render --phantom sphere:16 --viewport 20x20 --out '" + out + "'", env);
+    CHECK(r.code == 1);
+    CHECK_THAT(r.err, Catch::Contains("cannot load the OpenImageIO plugin") && Catch::Contains(plugin));
+    CHECK_FALSE(std::filesystem::exists(out));
+    // What reads or writes no image does not need the plugin.
+    r = tvr_run("--help", env);
+    CHECK(r.code == 0);
+  }
+  std::filesystem::remove(not_elf);
 }

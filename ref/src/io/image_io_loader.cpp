@@ -1,9 +1,10 @@
 // write_image / write_gray16 / read_image / read_gray16 of tvr_ref: each loads the image I/O
-// plugin (image_io_plugin.h) on first use and calls it. The plugin is found at
-// $TVR_IMAGE_IO_PLUGIN, else where the build put it, else beside the executable.
+// plugin (image_io_plugin.h) on first use and calls it. The plugin is $TVR_IMAGE_IO_PLUGIN
+// when that is set (and nothing else), else the first that loads of: where the build put it,
+// beside the executable, the dynamic linker's search path (an installed library).
 #include <dlfcn.h>
-#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 
@@ -19,11 +20,15 @@ const ImageIoPlugin& plugin() {
   static std::once_flag once;
   std::call_once(once, [] {
     std::vector<std::string> tried;
-    if (const char* env = std::getenv("TVR_IMAGE_IO_PLUGIN")) tried.push_back(env);
-    tried.push_back(TVR_IMAGE_IO_PLUGIN_PATH);
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) tried.push_back((exe.parent_path() / TVR_IMAGE_IO_PLUGIN_NAME).string());
+    if (const char* env = std::getenv("TVR_IMAGE_IO_PLUGIN"); env && *env) {
+      tried.push_back(env);
+    } else {
+      tried.push_back(TVR_IMAGE_IO_PLUGIN_PATH);
+      std::error_code ec;
+      const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+      if (!ec) tried.push_back((exe.parent_path() / TVR_IMAGE_IO_PLUGIN_NAME).string());
+      tried.push_back(TVR_IMAGE_IO_PLUGIN_NAME);
+    }
     std::string errors;
     for (const std::string& path : tried) {
       void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
