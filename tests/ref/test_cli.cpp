@@ -70,6 +70,9 @@ TEST_CASE("cli: the parser fills the options", "[ref]") {
   CHECK_FALSE(o.render.leap);
   CHECK(o.render.template_method == TemplateMethod::Projections);
   CHECK(o.threads == 3);
+  CHECK(o.render.opacity_correction);
+  CHECK_FALSE(parse({"render", "--phantom", "box", "--mode", "composite", "--no-opacity-correction", "--out", "x.png"})
+                  .render.opacity_correction);
   const CliOptions s = parse({"slice", "vol.nrrd", "--preset", "coronal", "--position", "0.25", "--trilinear", "--out", "s.png"});
   CHECK(s.command == "slice");
   CHECK(s.source == "vol.nrrd");
@@ -155,6 +158,8 @@ TEST_CASE("cli: bad command lines are usage errors with clear messages", "[ref]"
       {{"render", "--phantom", "box", "--vpn", "1,1,0", "--vup", "-2,-2,0", "--out", "x.png"}, "VUP is zero or parallel to VPN"},
       {{"slice", "--phantom", "box", "--axes", "1,0,0,-3,0,0", "--out", "x.png"}, "the two directions are parallel"},
       {{"render", "--phantom", "box", "--mode", "composite", "--tf", "/dev/zero", "--out", "x.png"}, "is not a regular file"},
+      {{"render", "--phantom", "box", "--no-opacity-correction", "--out", "x.png"},
+       "--no-opacity-correction applies to --mode composite only"},
   };
   for (const auto& [args, msg] : cases) {
     INFO(msg);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tvr/renderer.h"
+#include "tvr/volume.h"
 #include "tvr/view.h"
 
 using namespace tvr;
@@ -24,7 +25,6 @@ struct V3 {
   double x, y, z;
 };
 V3 operator+(V3 p, V3 q) { return {p.x + q.x, p.y + q.y, p.z + q.z}; }
-V3 operator-(V3 p, V3 q) { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
 V3 operator*(double s, V3 p) { return {s * p.x, s * p.y, s * p.z}; }
 double dot(V3 p, V3 q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
 V3 cross(V3 p, V3 q) { return {p.y * q.z - p.z * q.y, p.z * q.x - p.x * q.z, p.x * q.y - p.y * q.x}; }
@@ -157,4 +157,58 @@ TEST_CASE("quality: sphere normals recovered from renders against the analytic n
     CHECK(ep.mean < c.max_partial);
   }
   WARN("sphere normal error, radius 50 voxels, 2 pixels per voxel, azimuth 30, elevation 20:\n" << table.str());
+}
+
+namespace {
+
+// Opacity (output alpha, 0..1) at the centre of a render of the slab phantom (value 200 for
+// z in [24, 40) of a 64^3 volume: 16 voxels thick) seen at `tilt_deg` from its normal, with a
+// TF of opacity alpha8/255 for the slab and 0 elsewhere; every pixel of the central 9x9 patch.
+std::vector<double> slab_opacity(double tilt_deg, uint32_t alpha8, bool correct) {
+  const Volume vol = make_phantom("slab:64");
+  View view;
+  const double t = tilt_deg * kPi / 180;
+  view.vpn = {std::sin(t), 0, std::cos(t)};
+  view.vup = {0, 1, 0};
+  view.window = std::array<double, 4>{-8, 8, -8, 8};
+  view.viewport_w = view.viewport_h = 32;
+  RenderOptions options;
+  options.mode = Mode::Composite;
+  options.opacity_limit = 1;
+  options.opacity_correction = correct;
+  for (uint32_t v = 0; v < 256; ++v) options.tf[v] = v >= 100 ? pack_rgba(255, 255, 255, alpha8) : 0;
+  options.tf_set = true;
+  const Image img = render_frame(make_frame_config(vol, view, options), vol, 0).image;
+  std::vector<double> out;
+  for (int y = 12; y < 21; ++y)
+    for (int x = 12; x < 21; ++x) out.push_back(double(img.rgba[size_t(y) * img.w + x] >> 24) / 255.0);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("quality: a uniform slab's opacity follows its path length at 0, 20 and 40 degrees", "[ref][image]") {
+  std::ostringstream table;
+  table << std::fixed << std::setprecision(3) << "| alpha | tilt | path (voxels) | analytic | corrected | tolerance | uncorrected |\n|---|---|---|---|---|---|---|\n";
+  for (uint32_t alpha8 : {10u, 20u, 40u}) {
+    const double head_on = slab_opacity(0, alpha8, false)[0];
+    for (double tilt : {0.0, 20.0, 40.0}) {
+      // Beer-Lambert through the slab: 16 / cos(tilt) voxels of opacity alpha per voxel.
+      const double path = 16.0 / std::cos(tilt * kPi / 180);
+      const double analytic = 1.0 - std::pow(1.0 - alpha8 / 255.0, path);
+      // The TF holds the per-step opacity in 8 bits (error <= 0.5/255), so over the 16 steps
+      // the opacity may be off by 16 (1 - a)^15 0.5/255, a the per-step opacity; 2/255 more
+      // for the compositor's rounding and the 8-bit output.
+      const double step_alpha = 1.0 - std::pow(1.0 - alpha8 / 255.0, path / 16);
+      const double tol = 16 * std::pow(1 - step_alpha + 0.5 / 255, 15) * 0.5 / 255 + 2.0 / 255;
+      const std::vector<double> corrected = slab_opacity(tilt, alpha8, true), uncorrected = slab_opacity(tilt, alpha8, false);
+      for (double a : corrected) CHECK(std::fabs(a - analytic) <= tol);
+      if (tilt == 40.0) CHECK(analytic - head_on > 2 * tol);  // the test tells the two apart
+      // The old behaviour: the same opacity at every angle.
+      for (double a : uncorrected) CHECK(std::fabs(a - head_on) <= 1.0 / 255);
+      table << "| " << alpha8 << "/255 | " << tilt << " | " << path << " | " << analytic << " | " << corrected[40] << " | "
+            << tol << " | " << uncorrected[40] << " |\n";
+    }
+  }
+  WARN("slab opacity against its path length:\n" << table.str());
 }

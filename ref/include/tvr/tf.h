@@ -27,5 +27,9 @@ std::vector<std::string> tf_preset_names();
 TransferFunction resolve_tf(const std::string& preset_or_file);
 // The transfer function of a render without --tf: the "gray" preset.
 TransferFunction default_tf();
+// Opacity corrected for a step of `step` unit lengths (ref/README.md section 7):
+// alpha' = round(255 * (1 - (1 - alpha/255)^step)), colours unchanged. step >= 1 keeps every
+// alpha > 0 above 0, so the leaping table's empty ranges stay the same.
+TransferFunction correct_opacity(const TransferFunction& tf, double step);
 
 }  // namespace tvr

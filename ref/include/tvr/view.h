@@ -42,6 +42,7 @@ struct RenderOptions {
   double opacity_limit = 0.95;        // composite early termination; 1 = off
   std::array<uint32_t, 256> tf{};     // RGBA8 transfer function (composite, shading colour)
   bool tf_set = false;
+  bool opacity_correction = true;     // composite: alpha corrected for the step length
   bool shade = false;
   NormalMethod normals = NormalMethod::Polygon;
   int smooth_k = 0;                   // 0, 3, 5

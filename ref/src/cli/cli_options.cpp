@@ -44,6 +44,7 @@ const Flag kFlags[] = {
     {"--threshold", "V", Scope::Render, "firsthit: first voxel >= V hits, 0..255 (default 60)"},
     {"--opacity-limit", "F", Scope::Render, "composite: early termination at opacity F, 0..1 (1 = off, default 0.95)"},
     {"--tf", "FILE|PRESET", Scope::Render, "composite transfer function: a file (ref/README.md) or gray, ct-bone, mri"},
+    {"--no-opacity-correction", nullptr, Scope::Render, "composite: TF opacities as they are at every view (not corrected for the step length)"},
     {"--no-leap", nullptr, Scope::Render, "no space leaping (same image, more samples)"},
     {"--lanes", "P", Scope::Any, "rays per bundle and memory banks: 1, 2, 4, 8 (default 4)"},
     {"--template", "METHOD", Scope::Render, "ray template: calculus (default) or projections"},
@@ -167,6 +168,8 @@ void apply(const std::string& flag, const std::string& v, CliOptions& o) {
       throw UsageError(std::string("--tf: ") + e.what());
     }
     r.tf_set = true;
+  } else if (flag == "--no-opacity-correction") {
+    r.opacity_correction = false;
   } else if (flag == "--no-leap") {
     r.leap = false;
   } else if (flag == "--lanes") {
@@ -395,7 +398,7 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
     for (const char* g : {"--normals", "--smooth", "--light", "--ka", "--kd", "--ks", "--shininess", "--max-jump"})
       if (seen.count(g)) throw UsageError(std::string(g) + " needs --shading phong");
   if (seen.count("--threshold") && m != Mode::FirstHit) throw UsageError("--threshold applies to --mode firsthit only");
-  for (const char* g : {"--opacity-limit", "--tf"})
+  for (const char* g : {"--opacity-limit", "--tf", "--no-opacity-correction"})
     if (seen.count(g) && m != Mode::Composite) throw UsageError(std::string(g) + " applies to --mode composite only");
   if (slice && o.slice.preset && o.slice.axes) throw UsageError("--preset and --axes both place the slice: use one");
   if (!extra_command && o.out.empty() && o.depth_out.empty() && o.base_plane_out.empty() && !o.stats)

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -142,6 +143,17 @@ TransferFunction tf_preset(const std::string& name) {
 
 TransferFunction resolve_tf(const std::string& preset_or_file) {
   return is_tf_preset(preset_or_file) ? tf_preset(preset_or_file) : load_tf(preset_or_file);
+}
+
+TransferFunction correct_opacity(const TransferFunction& tf, double step) {
+  if (!(step >= 1.0 && step <= 1e3)) throw Error("transfer function: step length " + std::to_string(step) + " is outside 1..1000");
+  TransferFunction out = tf;
+  for (uint32_t& e : out) {
+    const double alpha = double(e >> 24) / 255.0;
+    const long a = std::lround(255.0 * (1.0 - std::pow(1.0 - alpha, step)));
+    e = (e & 0x00FFFFFFu) | (uint32_t(std::clamp(a, 0L, 255L)) << 24);
+  }
+  return out;
 }
 
 TransferFunction default_tf() { return tf_preset("gray"); }

@@ -183,6 +183,12 @@ FrameConfig make_frame_config(const Volume& volume, const View& view, const Rend
   cfg.threshold = uint32_t(o.threshold);
   cfg.opacity_limit = uint32_t(std::lround(o.opacity_limit * 65536.0));
   cfg.tf = o.tf_set ? o.tf : default_tf();
+  // A step moves one voxel along k: world length s_k / |n_k|, in units of the smallest
+  // spacing (the length the TF's opacities are for; head-on along an isotropic axis: 1).
+  if (o.mode == Mode::Composite && o.opacity_correction) {
+    const double smin = std::min({volume.spacing[0], volume.spacing[1], volume.spacing[2]});
+    cfg.tf = correct_opacity(cfg.tf, std::max(1.0, volume.spacing[k] / (std::fabs(basis.n[int(k)]) * smin)));
+  }
 
   // Shading: the switches here, the vectors, scales and LUTs in configure_shading().
   cfg.shade = o.shade;
