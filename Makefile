@@ -58,8 +58,8 @@ build_only = cmake --build $(BUILD) -j $(JOBS) --target
 sim: data $(BUILD)/CMakeCache.txt
 	$(build_only) tvr-sim
 	@mkdir -p $(OUT)
-	$(TVR_SIM) render $(ENGINE) --azimuth 30 --elevation 20 --mode firsthit --threshold 60 \
-	  --shading phong --viewport 256x256 --out $(OUT)/sim-engine.png
+	$(TVR_SIM) render $(ENGINE) --vpn 0.47,-0.34,0.81 --vup 0,-1,0 --mode firsthit --threshold 60 \
+	  --shading phong --light 0.3,-0.8,1 --viewport 256x256 --out $(OUT)/sim-engine.png
 	@echo "sim: RTL image $(OUT)/sim-engine.png (reference and diff images beside it on a mismatch)"
 
 wave: $(BUILD)/CMakeCache.txt

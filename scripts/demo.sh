@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# make demo: renders the engine CT (first-hit + Phong, composite, at an oblique angle) and the
-# MRI head (MIP) with the reference renderer, then runs the engine frame through the RTL
-# (Verilator) and checks it against the reference pixel for pixel. It builds what each step
+# make demo: renders the engine CT (first-hit + Phong, composite, at an oblique angle, upright)
+# and the MRI head (MIP, first hit + Phong, composite) with the reference renderer, then runs
+# the engine frame through the RTL (Verilator) and checks it against the reference pixel for pixel. It builds what each step
 # runs, in that order (configure if needed, tvr, the pictures, tvr-sim, the RTL check), and
 # prints the time of each step, so the software pictures come before the Verilator build.
 #   scripts/demo.sh BUILD_DIR OUT_DIR       (CMAKE_FLAGS, JOBS: as the Makefile's)
@@ -37,26 +37,32 @@ fi
 cmake --build "$build" -j "$jobs" --target tvr
 step_done "built tvr"
 
-engine_view=(--azimuth 40 --elevation 25 --viewport 512x512)
+# The engine CT's y axis points down: VUP = -y shows it as it stands, seen from above (VPN y < 0,
+# azimuth 40 and elevation 25 with y mirrored), lit from above.
+engine_view=(--vpn 0.58,-0.42,0.69 --vup 0,-1,0)
+brain_view=(--vpn 0.3,0,1 --vup 0,-1,0)
 run() { echo "+ ${*#$root/}"; "$@"; }
 
-phong=(--shading phong --light 0.3,0.8,1 --ka 0.25 --kd 0.9 --ks 0.4)
-run "$tvr" render "$engine" "${engine_view[@]}" --mode firsthit --threshold 80 \
+phong=(--shading phong --light 0.3,-0.8,1 --ka 0.25 --kd 0.9 --ks 0.4)
+run "$tvr" render "$engine" "${engine_view[@]}" --viewport 512x512 --mode firsthit --threshold 80 \
   "${phong[@]}" --normals gradient --out "$out/engine-phong.png" --stats
-run "$tvr" render "$engine" "${engine_view[@]}" --mode composite --tf ct-bone \
+run "$tvr" render "$engine" "${engine_view[@]}" --viewport 512x512 --mode composite --tf ct-bone \
   "${phong[@]}" --smooth 3,30 --out "$out/engine-composite.png" --stats
-run "$tvr" render "$brain" --vpn 0.3,0,1 --vup 0,-1,0 --viewport 512x512 --mode mip \
-  --out "$out/brain-mip.png" --stats
+run "$tvr" render "$brain" "${brain_view[@]}" --viewport 512x512 --mode mip --out "$out/brain-mip.png" --stats
+run "$tvr" render "$brain" "${brain_view[@]}" --viewport 512x512 --mode firsthit --threshold 30 \
+  "${phong[@]}" --normals gradient --out "$out/brain-phong.png" --stats
+run "$tvr" render "$brain" "${brain_view[@]}" --viewport 512x512 --mode composite --tf mri \
+  "${phong[@]}" --smooth 3,30 --out "$out/brain-composite.png" --stats
 
 step_done "software pictures"
 
 echo "demo: RTL run of the engine CT (tvr-sim, Verilator)"
 cmake --build "$build" -j "$jobs" --target tvr-sim
 step_done "built tvr-sim"
-run "$sim" render "$engine" --azimuth 40 --elevation 25 --viewport 256x256 --mode firsthit \
+run "$sim" render "$engine" "${engine_view[@]}" --viewport 256x256 --mode firsthit \
   --threshold 80 "${phong[@]}" --smooth 3,30 --out "$out/engine-rtl.png"
 
 step_done "RTL check"
 echo
 echo "demo: images written:"
-for f in engine-phong engine-composite brain-mip engine-rtl; do echo "  $out/$f.png"; done
+for f in engine-phong engine-composite brain-mip brain-phong brain-composite engine-rtl; do echo "  $out/$f.png"; done
