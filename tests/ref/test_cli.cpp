@@ -71,6 +71,15 @@ TEST_CASE("cli: the parser fills the options", "[ref]") {
   CHECK(o.render.template_method == TemplateMethod::Projections);
   CHECK(o.threads == 3);
   CHECK(o.render.opacity_correction);
+  CHECK(o.render.normals == NormalMethod::PolygonSum);
+  CHECK_FALSE(o.render.subvoxel);
+  const CliOptions h = parse({"render", "--phantom", "box", "--hit", "subvoxel", "--shading", "phong", "--normals", "polygon", "--out", "x.png"});
+  CHECK(h.render.subvoxel);
+  CHECK(h.render.normals == NormalMethod::PolygonMean);
+  CHECK(parse({"render", "--phantom", "box", "--shading", "phong", "--normals", "polygon-sum", "--out", "x.png"}).render.normals ==
+        NormalMethod::PolygonSum);
+  CHECK(parse({"render", "--phantom", "box", "--shading", "phong", "--normals", "sobel", "--out", "x.png"}).render.normals ==
+        NormalMethod::Sobel);
   CHECK_FALSE(parse({"render", "--phantom", "box", "--mode", "composite", "--no-opacity-correction", "--out", "x.png"})
                   .render.opacity_correction);
   const CliOptions s = parse({"slice", "vol.nrrd", "--preset", "coronal", "--position", "0.25", "--trilinear", "--out", "s.png"});
@@ -160,6 +169,10 @@ TEST_CASE("cli: bad command lines are usage errors with clear messages", "[ref]"
       {{"render", "--phantom", "box", "--mode", "composite", "--tf", "/dev/zero", "--out", "x.png"}, "is not a regular file"},
       {{"render", "--phantom", "box", "--no-opacity-correction", "--out", "x.png"},
        "--no-opacity-correction applies to --mode composite only"},
+      {{"render", "--phantom", "box", "--mode", "mip", "--hit", "subvoxel", "--out", "x.png"}, "--hit applies to --mode firsthit only"},
+      {{"render", "--phantom", "box", "--hit", "half", "--out", "x.png"}, "--hit: 'half' is not one of voxel, subvoxel"},
+      {{"render", "--phantom", "box", "--shading", "phong", "--normals", "cubic", "--out", "x.png"},
+       "is not one of polygon-sum, polygon, gradient, sobel"},
   };
   for (const auto& [args, msg] : cases) {
     INFO(msg);

@@ -37,6 +37,43 @@ TEST_CASE("compositor: firsthit takes the first voxel at or above the threshold"
   CHECK_FALSE(miss.hit());
 }
 
+TEST_CASE("compositor: sub-voxel firsthit interpolates the threshold crossing", "[ref]") {
+  FrameConfig cfg = config(Mode::FirstHit);
+  cfg.lanes = 4;
+  cfg.threshold = 100;
+  cfg.subvoxel = true;
+  Compositor c(cfg);
+  c.reset(4);
+  // Lane 0: 60 at s = 4, 160 at s = 5 (a and b step by +1, -1): the line crosses 100 at 0.4
+  // of the step, 0.6 before the hit: back = floor(256 * 60 / 100) = 153.
+  c.sample(0, 60, 4, 10, 20, 4);
+  c.sample(0, 160, 5, 11, 19, 5);
+  // Lane 1: the first sample hits (the ray enters there): the sample before reads 0,
+  // back = floor(256 * 50 / 150) = 85.
+  c.sample(1, 150, 7, 3, 3, 7);
+  // Lane 2: a gap in s (no sample at s - 1) counts as 0 too; at s = 0 the depth stops at 0.
+  c.sample(2, 20, 1, 5, 5, 1);
+  c.sample(2, 255, 3, 5, 5, 3);
+  c.sample(3, 200, 0, 0, 0, 0);
+  const BpPixel p0 = c.pixel(0), p1 = c.pixel(1), p2 = c.pixel(2), p3 = c.pixel(3);
+  CHECK(p0.depth == 5 * 256 - 153);
+  CHECK(p0.step_a == 1);
+  CHECK(p0.step_b == -1);
+  CHECK(p0.hit_a == 11);
+  CHECK(p0.rgba == gray_rgba(160));
+  CHECK(p1.depth == 7 * 256 - 85);
+  CHECK(p1.step_a == 0);
+  CHECK(p1.step_b == 0);
+  CHECK(p2.depth == 3 * 256 - (155 * 256) / 255);
+  CHECK(p3.depth == 0);
+  // A threshold of 0 hits the first sample exactly.
+  cfg.threshold = 0;
+  Compositor z(cfg);
+  z.reset(1);
+  z.sample(0, 0, 9, 0, 0, 9);
+  CHECK(z.pixel(0).depth == 9 * 256);
+}
+
 TEST_CASE("compositor: average counts leaped steps as zeros and rounds the U8.8 mean", "[ref]") {
   Compositor c(config(Mode::Average));
   c.reset(2);

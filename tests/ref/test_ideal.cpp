@@ -59,15 +59,15 @@ TEST_CASE("ideal: axis-aligned nearest MIP equals the fixed-point MIP", "[ref]")
 // of reading voxels), for each mode on a phantom; the trilinear figure is reported too.
 void compare_modes(const char* phantom, int viewport, bool assert_floors) {
   const ModeCase cases[] = {
-      {"firsthit", Mode::FirstHit, false, NormalMethod::Polygon, 0, 27},
-      {"firsthit phong polygon", Mode::FirstHit, true, NormalMethod::Polygon, 0, 23},
-      {"firsthit phong polygon K=5", Mode::FirstHit, true, NormalMethod::Polygon, 5, 23},
+      {"firsthit", Mode::FirstHit, false, NormalMethod::PolygonSum, 0, 27},
+      {"firsthit phong polygon", Mode::FirstHit, true, NormalMethod::PolygonSum, 0, 23},
+      {"firsthit phong polygon K=5", Mode::FirstHit, true, NormalMethod::PolygonSum, 5, 23},
       {"firsthit phong gradient", Mode::FirstHit, true, NormalMethod::Gradient, 0, 20},
-      {"average", Mode::Average, false, NormalMethod::Polygon, 0, 40},
-      {"mip", Mode::Mip, false, NormalMethod::Polygon, 0, 27},
-      {"minip", Mode::MinIp, false, NormalMethod::Polygon, 0, 23},
-      {"composite", Mode::Composite, false, NormalMethod::Polygon, 0, 30},
-      {"composite phong", Mode::Composite, true, NormalMethod::Polygon, 3, 24},
+      {"average", Mode::Average, false, NormalMethod::PolygonSum, 0, 40},
+      {"mip", Mode::Mip, false, NormalMethod::PolygonSum, 0, 27},
+      {"minip", Mode::MinIp, false, NormalMethod::PolygonSum, 0, 23},
+      {"composite", Mode::Composite, false, NormalMethod::PolygonSum, 0, 30},
+      {"composite phong", Mode::Composite, true, NormalMethod::PolygonSum, 3, 24},
   };
   const Volume vol = make_phantom(phantom);
   Volume inverted = vol;  // MinIP needs a background that is not the minimum

@@ -126,6 +126,7 @@ Errors sphere_normal_error(const Volume& vol, RenderOptions options) {
 struct Case {
   std::string name;
   NormalMethod normals;
+  bool subvoxel;
   int smooth_k;
   double smooth_deg;
   double max_binary, max_partial;  // bounds on the mean error (degrees)
@@ -135,19 +136,38 @@ struct Case {
 
 TEST_CASE("quality: sphere normals recovered from renders against the analytic normal", "[ref][image]") {
   const Volume binary = sphere(false), partial = sphere(true);
-  // Bounds: the measured figures with a margin of about 10 %.
+  // Bounds on the mean error: the figures measured at this commit with a margin of about
+  // 10 %, and the targets: a partial-volume sphere within 3 degrees (polygon normals, sub-voxel
+  // hit, smoothing) and 1.5 degrees (a gradient), a binary one within 5 degrees (smoothed).
+  const NormalMethod sum = NormalMethod::PolygonSum, mean = NormalMethod::PolygonMean, grad = NormalMethod::Gradient,
+                     sobel = NormalMethod::Sobel;
   const std::vector<Case> cases = {
-      {"polygon", NormalMethod::Polygon, 0, 0, 14.0, 14.0},
-      {"polygon, --smooth 5,30", NormalMethod::Polygon, 5, 30, 10.0, 10.0},
-      {"gradient", NormalMethod::Gradient, 0, 0, 17.5, 4.0},
-      {"gradient, --smooth 3,30", NormalMethod::Gradient, 3, 30, 17.0, 3.0},
+      {"polygon-sum", sum, false, 0, 0, 13.5, 13.5},
+      {"polygon-sum, --smooth 5,30", sum, false, 5, 30, 9.5, 9.5},
+      {"polygon", mean, false, 0, 0, 14.0, 14.0},
+      {"polygon, --smooth 5,30", mean, false, 5, 30, 10.0, 10.0},
+      {"gradient", grad, false, 0, 0, 17.5, 3.4},
+      {"gradient, --smooth 3,30", grad, false, 3, 30, 17.0, 2.2},
+      {"sobel", sobel, false, 0, 0, 7.0, 1.3},
+      {"sobel, --smooth 3,30", sobel, false, 3, 30, 3.5, 1.0},
+      {"--hit subvoxel, polygon-sum", sum, true, 0, 0, 13.0, 4.5},
+      {"--hit subvoxel, polygon-sum, --smooth 5,30", sum, true, 5, 30, 9.5, 1.7},
+      {"--hit subvoxel, polygon", mean, true, 0, 0, 13.0, 4.5},
+      {"--hit subvoxel, polygon, --smooth 5,30", mean, true, 5, 30, 10.0, 1.8},
+      {"--hit subvoxel, gradient", grad, true, 0, 0, 13.5, 2.4},
+      {"--hit subvoxel, gradient, --smooth 3,30", grad, true, 3, 30, 12.0, 2.2},
+      {"--hit subvoxel, sobel", sobel, true, 0, 0, 5.8, 1.3},
+      {"--hit subvoxel, sobel, --smooth 3,30", sobel, true, 3, 30, 3.0, 1.1},
   };
+  // The targets among them.
+  const double target_partial_polygon = 3.0, target_partial_gradient = 1.5, target_binary_smoothed = 5.0;
   std::ostringstream table;
   table << std::fixed << std::setprecision(1);
   table << "| normals | binary sphere (mean, p95) | partial-volume sphere (mean, p95) |\n|---|---|---|\n";
   for (const Case& c : cases) {
     RenderOptions options;
     options.normals = c.normals;
+    options.subvoxel = c.subvoxel;
     options.smooth_k = c.smooth_k;
     options.smooth_thr = std::cos(c.smooth_deg * kPi / 180);
     const Errors eb = sphere_normal_error(binary, options), ep = sphere_normal_error(partial, options);
@@ -155,6 +175,9 @@ TEST_CASE("quality: sphere normals recovered from renders against the analytic n
     CHECK(eb.pixels > 20000);  // the inner 80 % of a 200-pixel disc
     CHECK(eb.mean < c.max_binary);
     CHECK(ep.mean < c.max_partial);
+    if (c.name == "--hit subvoxel, polygon, --smooth 5,30") CHECK(ep.mean <= target_partial_polygon);
+    if (c.name == "sobel") CHECK(ep.mean <= target_partial_gradient);
+    if (c.name == "sobel, --smooth 3,30") CHECK(eb.mean <= target_binary_smoothed);
   }
   WARN("sphere normal error, radius 50 voxels, 2 pixels per voxel, azimuth 30, elevation 20:\n" << table.str());
 }

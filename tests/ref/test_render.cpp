@@ -16,6 +16,21 @@ using namespace tvr;
 
 namespace {
 
+// Every mode, and first hit with the sub-voxel hit position and each normal method.
+struct Variant {
+  Mode mode;
+  bool subvoxel = false;
+  NormalMethod normals = NormalMethod::PolygonSum;
+};
+const Variant kVariants[] = {{Mode::FirstHit},
+                             {Mode::Average},
+                             {Mode::Mip},
+                             {Mode::MinIp},
+                             {Mode::Composite},
+                             {Mode::FirstHit, true, NormalMethod::PolygonSum},
+                             {Mode::FirstHit, true, NormalMethod::PolygonMean},
+                             {Mode::FirstHit, true, NormalMethod::Gradient},
+                             {Mode::FirstHit, false, NormalMethod::Sobel}};
 const Mode kModes[] = {Mode::FirstHit, Mode::Average, Mode::Mip, Mode::MinIp, Mode::Composite};
 
 bool same_bp(const BasePlaneImage& x, const BasePlaneImage& y) {
@@ -23,7 +38,7 @@ bool same_bp(const BasePlaneImage& x, const BasePlaneImage& y) {
   for (size_t i = 0; i < x.px.size(); ++i) {
     const BpPixel &p = x.px[i], &q = y.px[i];
     if (p.rgba != q.rgba || p.depth != q.depth || p.hit_a != q.hit_a || p.hit_b != q.hit_b || p.hit_k != q.hit_k ||
-        p.mean88 != q.mean88)
+        p.mean88 != q.mean88 || p.step_a != q.step_a || p.step_b != q.step_b)
       return false;
   }
   return true;
@@ -31,9 +46,12 @@ bool same_bp(const BasePlaneImage& x, const BasePlaneImage& y) {
 
 bool same_image(const Image& x, const Image& y) { return x.w == y.w && x.h == y.h && x.rgba == y.rgba && x.depth == y.depth; }
 
-RenderOptions options(Mode mode, uint32_t lanes, bool leap) {
+RenderOptions options(const Variant& variant, uint32_t lanes, bool leap) {
+  const Mode mode = variant.mode;
   RenderOptions o;
   o.mode = mode;
+  o.subvoxel = variant.subvoxel;
+  o.normals = variant.normals;
   o.lanes = lanes;
   o.leap = leap;
   o.threshold = 90;
@@ -47,18 +65,19 @@ RenderOptions options(Mode mode, uint32_t lanes, bool leap) {
 }
 
 void check_invariance(const Volume& vol, const glm::dvec3& d) {
-  for (Mode mode : kModes) {
+  for (const Variant& variant : kVariants) {
+    const Mode mode = variant.mode;
     const View view = tvr_test::view_along(d.x, d.y, d.z, 48, 40);
-    const FrameConfig ref_cfg = make_frame_config(vol, view, options(mode, 1, false));
+    const FrameConfig ref_cfg = make_frame_config(vol, view, options(variant, 1, false));
     const FrameResult ref = render_frame(ref_cfg, vol, 1);
     uint64_t leaps = 0;
     for (uint32_t lanes : {1u, 2u, 4u, 8u}) {
       for (bool leap : {false, true}) {
-        const FrameConfig cfg = make_frame_config(vol, view, options(mode, lanes, leap));
+        const FrameConfig cfg = make_frame_config(vol, view, options(variant, lanes, leap));
         for (int threads : {1, 2, 3}) {
           if (threads > 1 && !(lanes == 4 && leap)) continue;
           const FrameResult r = render_frame(cfg, vol, threads);
-          INFO("mode " << int(mode) << " P " << lanes << " leap " << leap << " threads " << threads << " view " << d.x
+          INFO("mode " << int(mode) << " subvoxel " << variant.subvoxel << " normals " << int(variant.normals) << " P " << lanes << " leap " << leap << " threads " << threads << " view " << d.x
                        << "," << d.y << "," << d.z);
           REQUIRE(same_bp(r.bp, ref.bp));
           REQUIRE(same_image(r.image, ref.image));
@@ -101,8 +120,8 @@ TEST_CASE("render: MIP and MinIP leaping changes no pixel on phantoms at steep v
     view.viewport_w = view.viewport_h = 32;
     for (Mode mode : kModes) {
       for (uint32_t lanes : {1u, 2u, 4u, 8u}) {
-        const FrameConfig off = make_frame_config(vol, view, options(mode, lanes, false));
-        const FrameConfig on = make_frame_config(vol, view, options(mode, lanes, true));
+        const FrameConfig off = make_frame_config(vol, view, options({mode}, lanes, false));
+        const FrameConfig on = make_frame_config(vol, view, options({mode}, lanes, true));
         FrameStats st_off, st_on;
         INFO(c.phantom << " az " << c.azimuth << " el " << c.elevation << " mode " << int(mode) << " P " << lanes);
         CHECK(same_bp(render_base_plane(on, vol, 1, st_on), render_base_plane(off, vol, 1, st_off)));
@@ -120,7 +139,7 @@ TEST_CASE("render: axis-aligned MIP, MinIP and average equal the plain reduction
       glm::dvec3 d(0);
       d[axis] = sign;
       for (Mode mode : {Mode::Mip, Mode::MinIp, Mode::Average}) {
-        RenderOptions o = options(mode, 4, true);
+        RenderOptions o = options({mode}, 4, true);
         const FrameConfig cfg = make_frame_config(vol, tvr_test::view_along(d.x, d.y, d.z), o);
         REQUIRE(cfg.k_axis == uint32_t(axis));
         const int a = (axis + 1) % 3, b = (axis + 2) % 3;
@@ -186,7 +205,7 @@ TEST_CASE("render: raw, NRRD and MetaImage give identical images", "[ref][image]
   REQUIRE(v_mhd.data == vol.data);
   for (Mode mode : kModes) {
     const View view = tvr_test::view_along(0.4, -0.3, 1);
-    const RenderOptions o = options(mode, 4, true);
+    const RenderOptions o = options({mode}, 4, true);
     const FrameResult a = render_frame(make_frame_config(v_raw, view, o), v_raw, 2);
     const FrameResult b = render_frame(make_frame_config(v_nrrd, view, o), v_nrrd, 2);
     const FrameResult c = render_frame(make_frame_config(v_mhd, view, o), v_mhd, 2);
@@ -198,7 +217,7 @@ TEST_CASE("render: raw, NRRD and MetaImage give identical images", "[ref][image]
 
 TEST_CASE("render: counters and errors", "[ref]") {
   const Volume vol = tvr_test::blob_volume(16, 16, 16);
-  RenderOptions o = options(Mode::FirstHit, 4, true);
+  RenderOptions o = options({Mode::FirstHit}, 4, true);
   o.shade = false;
   FrameConfig cfg = make_frame_config(vol, tvr_test::view_along(0, 0, 1), o);
   const FrameResult r = render_frame(cfg, vol, 0);

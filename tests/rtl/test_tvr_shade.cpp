@@ -245,7 +245,7 @@ TEST_CASE("tvr_shade: full-width base planes, every option, long latency", "[rtl
   for (int iter = 0; iter < 6; ++iter) {
     const auto bp = iter % 2 ? scan_z(vol, 100) : height_field(rng, 64, 40);
     auto cfg = shade_cfg(rng, vol, bp.w, bp.h);
-    cfg.normals = iter >= 3 ? tvr::NormalMethod::Gradient : tvr::NormalMethod::Polygon;
+    cfg.normals = iter >= 3 ? tvr::NormalMethod::Gradient : tvr::NormalMethod::PolygonSum;
     cfg.smooth_k = std::array<uint32_t, 3>{0, 3, 5}[iter % 3];
     check(cfg, bp, vol, 25, 0.3, 50 + iter);
   }

@@ -285,7 +285,7 @@ namespace {
 
 // A 16 x 16 viewport: the pixel read-back over the UART is most of a frame's cycles.
 tvr::FrameConfig gate_config(const tvr::Volume& vol, tvr::Mode mode, bool shade,
-                             tvr::NormalMethod normals = tvr::NormalMethod::Polygon) {
+                             tvr::NormalMethod normals = tvr::NormalMethod::PolygonSum) {
   tvr::View view;
   tvr::view_from_angles(30, 20, view);
   view.viewport_w = view.viewport_h = 16;

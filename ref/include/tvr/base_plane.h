@@ -16,6 +16,9 @@ struct BpPixel {
   uint16_t depth = kNoDepth;
   uint16_t hit_a = 0, hit_b = 0, hit_k = 0;
   uint16_t mean88 = 0;
+  // Sub-voxel firsthit: the step from the voxel before the hit to the hit voxel along a and b
+  // (-1, 0, 1; 0 when the ray entered the volume at the hit).
+  int8_t step_a = 0, step_b = 0;
   bool hit() const { return depth != kNoDepth; }
 };
 

@@ -47,6 +47,10 @@ class Compositor {
     uint32_t value = 0;
     uint16_t depth = kNoDepth;
     uint16_t hit_a = 0, hit_b = 0, hit_k = 0;
+    // firsthit: the last sample below the threshold (sub-voxel hit position).
+    int32_t prev_s = -2;
+    uint32_t prev_v = 0, prev_a = 0, prev_b = 0;
+    int8_t step_a = 0, step_b = 0;
   };
   void set_hit(Lane& l, uint32_t s, uint32_t a, uint32_t b, uint32_t k) const;
 

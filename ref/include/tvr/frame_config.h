@@ -10,7 +10,9 @@
 namespace tvr {
 
 enum class Mode : uint8_t { FirstHit = 0, Average = 1, Mip = 2, MinIp = 3, Composite = 4 };
-enum class NormalMethod : uint8_t { Polygon = 0, Gradient = 1 };
+// PolygonSum: the five cross products summed (the RTL's); PolygonMean: the seed's mean of the
+// five unit polygon normals; Gradient: central differences; Sobel: the 3x3x3 Sobel operator.
+enum class NormalMethod : uint8_t { PolygonSum = 0, Gradient = 1, PolygonMean = 2, Sobel = 3 };
 enum class Op : uint8_t { Render = 0, Slice = 1 };
 
 // One axis of the ray template as a digital line (ref/README.md section 2).
@@ -48,10 +50,14 @@ struct FrameConfig {
   bool leap = true;
   uint32_t threshold = 1;          // firsthit: v >= threshold hits (0..255)
   uint32_t opacity_limit = 65536;  // composite: U1.16, 65536 = no early termination
+  // firsthit: the threshold crossing between the sample before the hit and the hit, depth
+  // U8.8 steps (section 7); the ray's slopes d_a/|d_k|, d_b/|d_k| for the hit positions, Q1.16.
+  bool subvoxel = false;
+  std::array<int32_t, 2> slope{0, 0};
 
   // Shading (firsthit, composite).
   bool shade = false;
-  NormalMethod normals = NormalMethod::Polygon;
+  NormalMethod normals = NormalMethod::PolygonSum;
   uint32_t smooth_k = 0;      // 0 off, 3 or 5
   int32_t smooth_thr = 0;     // Q1.14 dot-product threshold
   uint32_t max_jump = 4;      // 1..15: neighbour depth difference that still counts

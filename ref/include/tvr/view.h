@@ -39,12 +39,13 @@ struct RenderOptions {
   bool leap = true;
   TemplateMethod template_method = TemplateMethod::Calculus;
   int threshold = 60;                 // firsthit
+  bool subvoxel = false;              // firsthit: sub-voxel hit position (--hit subvoxel)
   double opacity_limit = 0.95;        // composite early termination; 1 = off
   std::array<uint32_t, 256> tf{};     // RGBA8 transfer function (composite, shading colour)
   bool tf_set = false;
   bool opacity_correction = true;     // composite: alpha corrected for the step length
   bool shade = false;
-  NormalMethod normals = NormalMethod::Polygon;
+  NormalMethod normals = NormalMethod::PolygonSum;
   int smooth_k = 0;                   // 0, 3, 5
   double smooth_thr = 0.8;            // cos of the largest angle between averaged normals
   int max_jump = 4;

@@ -42,6 +42,7 @@ const Flag kFlags[] = {
     {"--elevation", "DEG", Scope::Render, "view direction towards the --vup axis, -90..90"},
     {"--mode", "M", Scope::Render, "firsthit (default), average, mip, minip, composite"},
     {"--threshold", "V", Scope::Render, "firsthit: first voxel >= V hits, 0..255 (default 60)"},
+    {"--hit", "voxel|subvoxel", Scope::Render, "firsthit: the hit voxel (default) or the threshold crossing before it"},
     {"--opacity-limit", "F", Scope::Render, "composite: early termination at opacity F, 0..1 (1 = off, default 0.95)"},
     {"--tf", "FILE|PRESET", Scope::Render, "composite transfer function: a file (ref/README.md) or gray, ct-bone, mri"},
     {"--no-opacity-correction", nullptr, Scope::Render, "composite: TF opacities as they are at every view (not corrected for the step length)"},
@@ -49,7 +50,7 @@ const Flag kFlags[] = {
     {"--lanes", "P", Scope::Any, "rays per bundle and memory banks: 1, 2, 4, 8 (default 4)"},
     {"--template", "METHOD", Scope::Render, "ray template: calculus (default) or projections"},
     {"--shading", "none|phong", Scope::Render, "Phong shading (firsthit, composite), default none"},
-    {"--normals", "polygon|gradient", Scope::Render, "five-polygon image-space (default) or voxel gradient"},
+    {"--normals", "M", Scope::Render, "polygon-sum (default, cross products summed), polygon (mean unit normal), gradient, sobel (3x3x3)"},
     {"--smooth", "K,THR_DEG", Scope::Render, "smooth normals in KxK (3, 5) within THR_DEG degrees"},
     {"--light", "x,y,z", Scope::Render, "towards the light, world (default: from the viewer)"},
     {"--ka", "F", Scope::Render, "ambient, 0..1 (default 0.2)"},
@@ -185,9 +186,15 @@ void apply(const std::string& flag, const std::string& v, CliOptions& o) {
     else if (v == "phong") r.shade = true;
     else throw UsageError(choice_error(flag, v, "none, phong"));
   } else if (flag == "--normals") {
-    if (v == "polygon") r.normals = NormalMethod::Polygon;
+    if (v == "polygon") r.normals = NormalMethod::PolygonMean;
+    else if (v == "polygon-sum") r.normals = NormalMethod::PolygonSum;
     else if (v == "gradient") r.normals = NormalMethod::Gradient;
-    else throw UsageError(choice_error(flag, v, "polygon, gradient"));
+    else if (v == "sobel") r.normals = NormalMethod::Sobel;
+    else throw UsageError(choice_error(flag, v, "polygon-sum, polygon, gradient, sobel"));
+  } else if (flag == "--hit") {
+    if (v == "voxel") r.subvoxel = false;
+    else if (v == "subvoxel") r.subvoxel = true;
+    else throw UsageError(choice_error(flag, v, "voxel, subvoxel"));
   } else if (flag == "--smooth") {
     const size_t c = v.find(',');
     if (c == std::string::npos) throw UsageError("--smooth: '" + v + "' is not K,THR_DEG");
@@ -397,7 +404,8 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
   if (!o.render.shade)
     for (const char* g : {"--normals", "--smooth", "--light", "--ka", "--kd", "--ks", "--shininess", "--max-jump"})
       if (seen.count(g)) throw UsageError(std::string(g) + " needs --shading phong");
-  if (seen.count("--threshold") && m != Mode::FirstHit) throw UsageError("--threshold applies to --mode firsthit only");
+  for (const char* g : {"--threshold", "--hit"})
+    if (seen.count(g) && m != Mode::FirstHit) throw UsageError(std::string(g) + " applies to --mode firsthit only");
   for (const char* g : {"--opacity-limit", "--tf", "--no-opacity-correction"})
     if (seen.count(g) && m != Mode::Composite) throw UsageError(std::string(g) + " applies to --mode composite only");
   if (slice && o.slice.preset && o.slice.axes) throw UsageError("--preset and --axes both place the slice: use one");

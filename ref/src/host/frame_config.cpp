@@ -48,6 +48,10 @@ std::string FrameConfig::validate() const {
   if (j0 < -255 || j0 > 0) return bad("j0", j0, "-255 .. 0");
   if (threshold > 255) return bad("threshold", threshold, "0 .. 255");
   if (opacity_limit > 65536) return bad("opacity_limit", opacity_limit, "0 .. 65536");
+  if (subvoxel && mode != Mode::FirstHit) return "frame config: the sub-voxel hit position needs mode firsthit";
+  for (int32_t m : slope)
+    if (m < -65536 || m > 65536) return bad("slope", m, "-65536 .. 65536 (Q1.16)");
+  if (normals > NormalMethod::Sobel) return bad("normals", int(normals), "0 .. 3");
   if (smooth_k != 0 && smooth_k != 3 && smooth_k != 5) return bad("smooth_k", smooth_k, "0, 3 or 5");
   if (max_jump < 1 || max_jump > 15) return bad("max_jump", max_jump, "1 .. 15");
   if (shade && mode != Mode::FirstHit && mode != Mode::Composite)

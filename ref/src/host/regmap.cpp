@@ -43,6 +43,12 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
   std::vector<RegWrite> w;
   w.reserve(64 + 3 + kTfLutSize + kSpecLutSize + kRsqrtLutSize);
   auto put = [&](uint32_t addr, uint32_t data) { w.push_back({addr, data}); };
+  // Options of the reference the core does not have yet: no register bit can ask for them.
+  if (c.op == Op::Render && c.subvoxel) throw Error("register map: the core has no sub-voxel hit position (--hit subvoxel)");
+  if (c.op == Op::Render && c.shade && c.normals == NormalMethod::PolygonMean)
+    throw Error("register map: the core has no mean-of-unit-normals polygon method (--normals polygon); it has polygon-sum");
+  if (c.op == Op::Render && c.shade && c.normals == NormalMethod::Sobel)
+    throw Error("register map: the core has no 3x3x3 Sobel gradient (--normals sobel)");
   put(reg::kOp, field("op", uint64_t(c.op), 1));
   put(reg::kVolDims, dim_m1("dims.x", c.dims[0]) | (dim_m1("dims.y", c.dims[1]) << 8) | (dim_m1("dims.z", c.dims[2]) << 16));
   put(reg::kVolSy, field("stride_y", c.stride_y, 17));

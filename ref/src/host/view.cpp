@@ -181,6 +181,9 @@ FrameConfig make_frame_config(const Volume& volume, const View& view, const Rend
   cfg.mode = o.mode;
   cfg.leap = o.leap;
   cfg.threshold = uint32_t(o.threshold);
+  if (o.subvoxel && o.mode != Mode::FirstHit) throw Error("render options: the sub-voxel hit position needs mode firsthit");
+  cfg.subvoxel = o.subvoxel;
+  cfg.slope = {int32_t(std::lround(m_a * 65536.0)), int32_t(std::lround(m_b * 65536.0))};
   cfg.opacity_limit = uint32_t(std::lround(o.opacity_limit * 65536.0));
   cfg.tf = o.tf_set ? o.tf : default_tf();
   // A step moves one voxel along k: world length s_k / |n_k|, in units of the smallest

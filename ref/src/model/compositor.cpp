@@ -42,6 +42,23 @@ void Compositor::sample(uint32_t lane, uint32_t v, uint32_t s, uint32_t a, uint3
         l.value = v;
         set_hit(l, s, a, b, k);
         l.done = true;
+        if (cfg_.subvoxel) {
+          // The crossing lies (v - thr) / (v - prev) of a step before the hit; the sample
+          // before is the last one below the threshold, or 0 (outside the volume) if none.
+          const bool has_prev = l.prev_s + 1 == int32_t(s);
+          const uint32_t pv = has_prev ? l.prev_v : 0;
+          const uint32_t back = cfg_.threshold > pv ? ((v - cfg_.threshold) << 8) / (v - pv) : 0;
+          l.depth = uint16_t(s * 256 > back ? s * 256 - back : 0);
+          if (has_prev) {
+            l.step_a = int8_t(int32_t(a) - int32_t(l.prev_a));
+            l.step_b = int8_t(int32_t(b) - int32_t(l.prev_b));
+          }
+        }
+      } else {
+        l.prev_s = int32_t(s);
+        l.prev_v = v;
+        l.prev_a = a;
+        l.prev_b = b;
       }
       break;
     case Mode::Average:
@@ -91,6 +108,8 @@ BpPixel Compositor::pixel(uint32_t lane) const {
   p.hit_a = l.hit_a;
   p.hit_b = l.hit_b;
   p.hit_k = l.hit_k;
+  p.step_a = l.step_a;
+  p.step_b = l.step_b;
   switch (cfg_.mode) {
     case Mode::FirstHit:
       p.rgba = gray_rgba(l.value);

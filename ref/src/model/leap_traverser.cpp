@@ -159,11 +159,15 @@ bool LeapTraverser::next(const Compositor& comp, Beat& beat) {
   }
   if (cfg_.leap && all_inside) {
     const uint32_t s_next = std::min(boundary(s_, beat.a_lo, beat.b), s_end_);
-    if (empty(comp, beat.a_lo, beat.b, beat.k)) {
+    // Sub-voxel firsthit needs the sample before a hit: the leap stops one step short and
+    // the last step of the empty bricks is sampled.
+    const uint32_t keep = cfg_.subvoxel && cfg_.mode == Mode::FirstHit ? 1 : 0;
+    if (s_next - s_ > keep && empty(comp, beat.a_lo, beat.b, beat.k)) {
       beat.kind = Beat::Kind::Leap;
-      beat.n = s_next - s_;
+      beat.n = s_next - s_ - keep;
       beat.mask = all;
-      s_ = s_next;
+      s_ = s_next - keep;
+      run_end_ = s_next;
       return true;
     }
     run_end_ = s_next;

@@ -123,26 +123,56 @@ std::vector<Normal> Shade::normals(const BasePlaneImage& bp, const Volume& vol) 
   const int w = bp.w, h = bp.h;
   std::vector<Normal> out(size_t(w) * h, Normal{0, 0, 0});
   const Normal view{cfg_.view[0], cfg_.view[1], cfg_.view[2]};
+  const int ax = int((cfg_.k_axis + 1) % 3), bx = int((cfg_.k_axis + 2) % 3), kx = int(cfg_.k_axis);
+  // Sub-voxel depths are U8.8 steps.
+  const int depth_unit = cfg_.subvoxel ? 256 : 1;
 
-  if (cfg_.normals == NormalMethod::Gradient) {
-    const int ax = int((cfg_.k_axis + 1) % 3), bx = int((cfg_.k_axis + 2) % 3), kx = int(cfg_.k_axis);
+  if (cfg_.normals == NormalMethod::Gradient || cfg_.normals == NormalMethod::Sobel) {
+    const bool sobel = cfg_.normals == NormalMethod::Sobel;
+    // Central differences along a, b, k at voxel (a, b, k); voxels outside the volume read 0.
+    auto gradient = [&](int a, int b, int k) {
+      std::array<int, 3> xyz{};
+      xyz[ax] = a;
+      xyz[bx] = b;
+      xyz[kx] = k;
+      const int axis[3] = {ax, bx, kx};
+      Normal g;
+      if (sobel) {
+        // Sobel: the difference [-1 0 1] along the axis, weighted [1 2 1] x [1 2 1] across.
+        int acc[3] = {0, 0, 0};
+        for (int i = -1; i <= 1; ++i)
+          for (int j = -1; j <= 1; ++j)
+            for (int l = -1; l <= 1; ++l) {
+              const int v = vol.at_or_zero(xyz[0] + i, xyz[1] + j, xyz[2] + l);
+              const int off[3] = {i, j, l};
+              for (int d = 0; d < 3; ++d) {
+                const int u = off[(axis[d] + 1) % 3], t = off[(axis[d] + 2) % 3];
+                acc[d] += off[axis[d]] * (2 - u * u) * (2 - t * t) * v;
+              }
+            }
+        for (int d = 0; d < 3; ++d) g[d] = -acc[d] * int32_t(cfg_.gradient_scale[d]);
+        return g;
+      }
+      for (int d = 0; d < 3; ++d) {
+        std::array<int, 3> lo = xyz, hi = xyz;
+        --lo[axis[d]];
+        ++hi[axis[d]];
+        const int diff = int(vol.at_or_zero(hi[0], hi[1], hi[2])) - int(vol.at_or_zero(lo[0], lo[1], lo[2]));
+        g[d] = -diff * int32_t(cfg_.gradient_scale[d]);
+      }
+      return g;
+    };
     for (int r = 0; r < h; ++r)
       for (int c = 0; c < w; ++c) {
         const BpPixel& p = bp.at(c, r);
         if (!p.hit()) continue;
-        // Hit voxel in (x, y, z) and the central differences along a, b, k.
-        std::array<int, 3> xyz{};
-        xyz[ax] = p.hit_a;
-        xyz[bx] = p.hit_b;
-        xyz[kx] = p.hit_k;
-        const int axis[3] = {ax, bx, kx};
-        Normal g;
-        for (int d = 0; d < 3; ++d) {
-          std::array<int, 3> lo = xyz, hi = xyz;
-          --lo[axis[d]];
-          ++hi[axis[d]];
-          const int diff = int(vol.at_or_zero(hi[0], hi[1], hi[2])) - int(vol.at_or_zero(lo[0], lo[1], lo[2]));
-          g[d] = -diff * int32_t(cfg_.gradient_scale[d]);
+        Normal g = gradient(p.hit_a, p.hit_b, p.hit_k);
+        // Sub-voxel: the gradients of the voxel before the hit and of the hit voxel,
+        // interpolated to the crossing, back/256 of a step before the hit.
+        const int back = cfg_.subvoxel ? (256 - (p.depth & 255)) & 255 : 0;
+        if (back) {
+          const Normal g0 = gradient(p.hit_a - p.step_a, p.hit_b - p.step_b, p.hit_k + (cfg_.k_dir ? 1 : -1));
+          for (int i = 0; i < 3; ++i) g[i] = g0[i] * back + g[i] * (256 - back);
         }
         out[size_t(r) * w + c] = (g[0] | g[1] | g[2]) ? normalize_q14(g, cfg_.rsqrt) : view;
       }
@@ -163,21 +193,47 @@ std::vector<Normal> Shade::normals(const BasePlaneImage& bp, const Volume& vol) 
         d[q] = {{0, 0, 0}};
         if (cq < 0 || rq < 0 || cq >= w || rq >= h) continue;
         const BpPixel& o = bp.at(cq, rq);
-        if (!o.hit() || std::abs(int(o.depth) - int(p.depth)) > int(cfg_.max_jump)) continue;
+        const int64_t dt = int64_t(o.depth) - int64_t(p.depth);
+        if (!o.hit() || std::abs(dt) > int64_t(cfg_.max_jump) * depth_unit) continue;
         ok[q] = true;
-        d[q] = {{(int64_t(o.hit_a) - p.hit_a) * cfg_.normal_scale[0], (int64_t(o.hit_b) - p.hit_b) * cfg_.normal_scale[1],
-                 (int64_t(o.hit_k) - p.hit_k) * cfg_.normal_scale[2]}};
+        if (cfg_.subvoxel) {
+          // Points on the rays (i, j) + t (m_a, m_b, +-1) at the crossings, in 1/256 voxel.
+          const int64_t da = 256 * kDc[q] + ((int64_t(cfg_.slope[0]) * dt + (1 << 15)) >> 16);
+          const int64_t db = 256 * kDr[q] + ((int64_t(cfg_.slope[1]) * dt + (1 << 15)) >> 16);
+          const int64_t dk = cfg_.k_dir ? -dt : dt;
+          d[q] = {{(da * cfg_.normal_scale[0] + 128) >> 8, (db * cfg_.normal_scale[1] + 128) >> 8,
+                   (dk * cfg_.normal_scale[2] + 128) >> 8}};
+        } else {
+          d[q] = {{(int64_t(o.hit_a) - p.hit_a) * cfg_.normal_scale[0], (int64_t(o.hit_b) - p.hit_b) * cfg_.normal_scale[1],
+                   (int64_t(o.hit_k) - p.hit_k) * cfg_.normal_scale[2]}};
+        }
       }
-      Vec64 sum{{0, 0, 0}};
-      auto add = [&](const Vec64& x) {
-        for (int i = 0; i < 3; ++i) sum.c[i] += x.c[i];
-      };
-      for (int q = 0; q < 4; ++q)
-        if (ok[q] && ok[(q + 1) % 4]) add(cross(d[q], d[(q + 1) % 4]));
-      if (ok[0] && ok[1] && ok[2] && ok[3]) {
+      // The five polygons: four triangles around P, and the quad (E, N, W, S).
+      Vec64 poly[5];
+      bool use[5];
+      for (int q = 0; q < 4; ++q) {
+        use[q] = ok[q] && ok[(q + 1) % 4];
+        poly[q] = use[q] ? cross(d[q], d[(q + 1) % 4]) : Vec64{{0, 0, 0}};
+      }
+      use[4] = ok[0] && ok[1] && ok[2] && ok[3];
+      poly[4] = {{0, 0, 0}};
+      if (use[4]) {
         const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
         const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
-        add(cross(ew, ns));
+        poly[4] = cross(ew, ns);
+      }
+      Vec64 sum{{0, 0, 0}};
+      for (int q = 0; q < 5; ++q) {
+        if (!use[q]) continue;
+        if (cfg_.normals == NormalMethod::PolygonMean) {
+          // The seed's mean: each polygon's unit normal counts once.
+          const Normal x{int32_t(poly[q].c[0]), int32_t(poly[q].c[1]), int32_t(poly[q].c[2])};
+          if (!(x[0] | x[1] | x[2])) continue;
+          const Normal u = normalize_q14(x, cfg_.rsqrt);
+          for (int i = 0; i < 3; ++i) sum.c[i] += u[i];
+        } else {
+          for (int i = 0; i < 3; ++i) sum.c[i] += poly[q].c[i];
+        }
       }
       if (cfg_.view[2] < 0)
         for (int64_t& x : sum.c) x = -x;
@@ -231,7 +287,7 @@ void Shade::run(BasePlaneImage& bp, const Volume& vol) const {
     throw Error("shade: shading needs a surface, mode must be firsthit or composite");
   if (bp.w < 0 || bp.h < 0 || bp.px.size() != size_t(bp.w) * size_t(bp.h))
     throw Error("shade: base-plane image size does not match its pixels");
-  if (cfg_.normals == NormalMethod::Gradient && vol.data.size() != vol.size())
+  if ((cfg_.normals == NormalMethod::Gradient || cfg_.normals == NormalMethod::Sobel) && vol.data.size() != vol.size())
     throw Error("shade: volume " + vol.name + " has no data for gradient normals");
   const std::vector<Normal> n = smooth(bp, normals(bp, vol));
   for (size_t i = 0; i < bp.px.size(); ++i)
