@@ -76,6 +76,8 @@ TEST_CASE("cli: the parser fills the options", "[ref]") {
   const CliOptions h = parse({"render", "--phantom", "box", "--hit", "subvoxel", "--shading", "phong", "--normals", "polygon", "--out", "x.png"});
   CHECK(h.render.subvoxel);
   CHECK(h.render.normals == NormalMethod::PolygonMean);
+  CHECK_FALSE(h.render.white_material);
+  CHECK(parse({"render", "--phantom", "box", "--shading", "phong", "--material", "white", "--out", "x.png"}).render.white_material);
   CHECK(parse({"render", "--phantom", "box", "--shading", "phong", "--normals", "polygon-sum", "--out", "x.png"}).render.normals ==
         NormalMethod::PolygonSum);
   CHECK(parse({"render", "--phantom", "box", "--shading", "phong", "--normals", "sobel", "--out", "x.png"}).render.normals ==
@@ -171,6 +173,9 @@ TEST_CASE("cli: bad command lines are usage errors with clear messages", "[ref]"
        "--no-opacity-correction applies to --mode composite only"},
       {{"render", "--phantom", "box", "--mode", "mip", "--hit", "subvoxel", "--out", "x.png"}, "--hit applies to --mode firsthit only"},
       {{"render", "--phantom", "box", "--hit", "half", "--out", "x.png"}, "--hit: 'half' is not one of voxel, subvoxel"},
+      {{"render", "--phantom", "box", "--material", "white", "--out", "x.png"}, "--material needs --shading phong"},
+      {{"render", "--phantom", "box", "--mode", "composite", "--shading", "phong", "--material", "white", "--out", "x.png"},
+       "--material applies to --mode firsthit only"},
       {{"render", "--phantom", "box", "--shading", "phong", "--normals", "cubic", "--out", "x.png"},
        "is not one of polygon-sum, polygon, gradient, sobel"},
   };

@@ -331,3 +331,16 @@ TEST_CASE("configure_shading: vectors, scales, coefficients and errors", "[ref]"
   bad.mode = Mode::Mip;
   CHECK_THROWS_WITH(configure_shading(cfg, vol, basis, bad), Catch::Contains("surface"));
 }
+
+TEST_CASE("shade: the white material lights every hit as rgb 255", "[ref]") {
+  FrameConfig cfg = shade_cfg();
+  cfg.white_material = true;
+  BasePlaneImage bp = surface(6, 5, [](int c, int) { return 10 + c / 3; });
+  for (size_t i = 0; i < bp.px.size(); ++i) bp.px[i].rgba = gray_rgba(uint32_t(60 + 20 * i % 190));
+  Volume vol;
+  const Shade shade(cfg);
+  const std::vector<Normal> n = shade.normals(bp, vol);
+  BasePlaneImage lit = bp;
+  shade.run(lit, vol);
+  for (size_t i = 0; i < bp.px.size(); ++i) CHECK(lit.px[i].rgba == shade.phong(0xFFFFFFFFu, n[i]));
+}

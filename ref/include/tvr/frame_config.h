@@ -58,6 +58,7 @@ struct FrameConfig {
   // Shading (firsthit, composite).
   bool shade = false;
   NormalMethod normals = NormalMethod::PolygonSum;
+  bool white_material = false;  // firsthit: Phong on rgb 255 instead of the hit value
   uint32_t smooth_k = 0;      // 0 off, 3 or 5
   int32_t smooth_thr = 0;     // Q1.14 dot-product threshold
   uint32_t max_jump = 4;      // 1..15: neighbour depth difference that still counts

@@ -40,6 +40,7 @@ struct RenderOptions {
   TemplateMethod template_method = TemplateMethod::Calculus;
   int threshold = 60;                 // firsthit
   bool subvoxel = false;              // firsthit: sub-voxel hit position (--hit subvoxel)
+  bool white_material = false;        // firsthit + Phong: --material white
   double opacity_limit = 0.95;        // composite early termination; 1 = off
   std::array<uint32_t, 256> tf{};     // RGBA8 transfer function (composite, shading colour)
   bool tf_set = false;

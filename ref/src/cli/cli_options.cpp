@@ -51,6 +51,7 @@ const Flag kFlags[] = {
     {"--template", "METHOD", Scope::Render, "ray template: calculus (default) or projections"},
     {"--shading", "none|phong", Scope::Render, "Phong shading (firsthit, composite), default none"},
     {"--normals", "M", Scope::Render, "polygon-sum (default, cross products summed), polygon (mean unit normal), gradient, sobel (3x3x3)"},
+    {"--material", "value|white", Scope::Render, "firsthit: Phong on the hit value (default) or on white"},
     {"--smooth", "K,THR_DEG", Scope::Render, "smooth normals in KxK (3, 5) within THR_DEG degrees"},
     {"--light", "x,y,z", Scope::Render, "towards the light, world (default: from the viewer)"},
     {"--ka", "F", Scope::Render, "ambient, 0..1 (default 0.2)"},
@@ -191,6 +192,10 @@ void apply(const std::string& flag, const std::string& v, CliOptions& o) {
     else if (v == "gradient") r.normals = NormalMethod::Gradient;
     else if (v == "sobel") r.normals = NormalMethod::Sobel;
     else throw UsageError(choice_error(flag, v, "polygon-sum, polygon, gradient, sobel"));
+  } else if (flag == "--material") {
+    if (v == "value") r.white_material = false;
+    else if (v == "white") r.white_material = true;
+    else throw UsageError(choice_error(flag, v, "value, white"));
   } else if (flag == "--hit") {
     if (v == "voxel") r.subvoxel = false;
     else if (v == "subvoxel") r.subvoxel = true;
@@ -402,9 +407,9 @@ CliOptions CliParser::parse(const std::vector<std::string>& args) const {
   if (o.render.shade && !is_surface(m))
     throw UsageError("--shading phong needs a surface: --mode firsthit or composite, not " + seen["--mode"]);
   if (!o.render.shade)
-    for (const char* g : {"--normals", "--smooth", "--light", "--ka", "--kd", "--ks", "--shininess", "--max-jump"})
+    for (const char* g : {"--normals", "--material", "--smooth", "--light", "--ka", "--kd", "--ks", "--shininess", "--max-jump"})
       if (seen.count(g)) throw UsageError(std::string(g) + " needs --shading phong");
-  for (const char* g : {"--threshold", "--hit"})
+  for (const char* g : {"--threshold", "--hit", "--material"})
     if (seen.count(g) && m != Mode::FirstHit) throw UsageError(std::string(g) + " applies to --mode firsthit only");
   for (const char* g : {"--opacity-limit", "--tf", "--no-opacity-correction"})
     if (seen.count(g) && m != Mode::Composite) throw UsageError(std::string(g) + " applies to --mode composite only");

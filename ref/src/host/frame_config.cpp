@@ -49,6 +49,7 @@ std::string FrameConfig::validate() const {
   if (threshold > 255) return bad("threshold", threshold, "0 .. 255");
   if (opacity_limit > 65536) return bad("opacity_limit", opacity_limit, "0 .. 65536");
   if (subvoxel && mode != Mode::FirstHit) return "frame config: the sub-voxel hit position needs mode firsthit";
+  if (white_material && (mode != Mode::FirstHit || !shade)) return "frame config: the white material needs firsthit with shading";
   for (int32_t m : slope)
     if (m < -65536 || m > 65536) return bad("slope", m, "-65536 .. 65536 (Q1.16)");
   if (normals > NormalMethod::Sobel) return bad("normals", int(normals), "0 .. 3");

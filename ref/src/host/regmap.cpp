@@ -44,6 +44,7 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
   w.reserve(64 + 3 + kTfLutSize + kSpecLutSize + kRsqrtLutSize);
   auto put = [&](uint32_t addr, uint32_t data) { w.push_back({addr, data}); };
   // Options of the reference the core does not have yet: no register bit can ask for them.
+  if (c.op == Op::Render && c.white_material) throw Error("register map: the core has no white material (--material white)");
   if (c.op == Op::Render && c.subvoxel) throw Error("register map: the core has no sub-voxel hit position (--hit subvoxel)");
   if (c.op == Op::Render && c.shade && c.normals == NormalMethod::PolygonMean)
     throw Error("register map: the core has no mean-of-unit-normals polygon method (--normals polygon); it has polygon-sum");

@@ -195,6 +195,9 @@ FrameConfig make_frame_config(const Volume& volume, const View& view, const Rend
 
   // Shading: the switches here, the vectors, scales and LUTs in configure_shading().
   cfg.shade = o.shade;
+  if (o.white_material && !(o.shade && o.mode == Mode::FirstHit))
+    throw Error("render options: the white material needs mode firsthit with shading");
+  cfg.white_material = o.white_material;
   cfg.normals = o.normals;
   cfg.smooth_k = uint32_t(o.smooth_k);
   cfg.smooth_thr = int32_t(std::lround(o.smooth_thr * 16384.0));

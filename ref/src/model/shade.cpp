@@ -290,8 +290,11 @@ void Shade::run(BasePlaneImage& bp, const Volume& vol) const {
   if ((cfg_.normals == NormalMethod::Gradient || cfg_.normals == NormalMethod::Sobel) && vol.data.size() != vol.size())
     throw Error("shade: volume " + vol.name + " has no data for gradient normals");
   const std::vector<Normal> n = smooth(bp, normals(bp, vol));
+  // White material: every hit is lit as rgb 255 (alpha kept), so the hit value's steps from
+  // voxel layer to voxel layer do not show.
+  const uint32_t material = cfg_.white_material ? 0x00FFFFFFu : 0u;
   for (size_t i = 0; i < bp.px.size(); ++i)
-    if (bp.px[i].hit()) bp.px[i].rgba = phong(bp.px[i].rgba, n[i]);
+    if (bp.px[i].hit()) bp.px[i].rgba = phong(bp.px[i].rgba | material, n[i]);
 }
 
 }  // namespace tvr
