@@ -74,6 +74,7 @@ class LeapTraverser {
   Bundle bundle_;
   uint32_t s_ = 0, s_end_ = 0, run_end_ = 0;  // [s_, run_end_): samples of a non-empty brick run
   bool early_term_ = false;
+  bool after_leap_ = false;  // the last beat was a LEAP (sub-voxel firsthit samples its last step)
 };
 
 }  // namespace tvr

@@ -74,6 +74,7 @@ void LeapTraverser::begin(const Bundle& b) {
   s_end_ = iv.s_end;
   run_end_ = s_;
   early_term_ = false;
+  after_leap_ = false;
 }
 
 void LeapTraverser::fill(Beat& beat, uint32_t s) const {
@@ -159,19 +160,26 @@ bool LeapTraverser::next(const Compositor& comp, Beat& beat) {
   }
   if (cfg_.leap && all_inside) {
     const uint32_t s_next = std::min(boundary(s_, beat.a_lo, beat.b), s_end_);
-    // Sub-voxel firsthit needs the sample before a hit: the leap stops one step short and
-    // the last step of the empty bricks is sampled.
-    const uint32_t keep = cfg_.subvoxel && cfg_.mode == Mode::FirstHit ? 1 : 0;
-    if (s_next - s_ > keep && empty(comp, beat.a_lo, beat.b, beat.k)) {
+    if (empty(comp, beat.a_lo, beat.b, beat.k)) {
       beat.kind = Beat::Kind::Leap;
-      beat.n = s_next - s_ - keep;
+      beat.n = s_next - s_;
       beat.mask = all;
-      s_ = s_next - keep;
-      run_end_ = s_next;
+      s_ = s_next;
+      after_leap_ = true;
       return true;
     }
     run_end_ = s_next;
   }
+  // Sub-voxel firsthit needs the sample before a hit: after a leap, the first SAMPLE is of the
+  // leap's last step (every lane was inside there), then the walk goes on at s.
+  if (after_leap_ && cfg_.subvoxel && cfg_.mode == Mode::FirstHit) {
+    after_leap_ = false;
+    fill(beat, s_ - 1);
+    beat.kind = Beat::Kind::Sample;
+    beat.mask = all;
+    return true;
+  }
+  after_leap_ = false;
   beat.kind = Beat::Kind::Sample;
   beat.mask = mask;
   ++s_;
