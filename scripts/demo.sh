@@ -54,6 +54,14 @@ run "$tvr" render "$brain" "${brain_view[@]}" --viewport 512x512 --mode firsthit
 run "$tvr" render "$brain" "${brain_view[@]}" --viewport 512x512 --mode composite --tf mri \
   "${phong[@]}" --smooth 3,30 --out "$out/brain-composite.png" --stats
 
+# Options of the reference the core does not have yet: the sub-voxel hit, 3x3x3 Sobel normals,
+# the white material.
+best=(--hit subvoxel --normals sobel --material white)
+run "$tvr" render "$engine" "${engine_view[@]}" --viewport 512x512 --mode firsthit --threshold 80 \
+  "${phong[@]}" "${best[@]}" --out "$out/engine-phong-subvoxel.png" --stats
+run "$tvr" render "$brain" "${brain_view[@]}" --viewport 512x512 --mode firsthit --threshold 30 \
+  "${phong[@]}" "${best[@]}" --out "$out/brain-phong-subvoxel.png" --stats
+
 step_done "software pictures"
 
 echo "demo: RTL run of the engine CT (tvr-sim, Verilator)"
@@ -65,4 +73,5 @@ run "$sim" render "$engine" "${engine_view[@]}" --viewport 256x256 --mode firsth
 step_done "RTL check"
 echo
 echo "demo: images written:"
-for f in engine-phong engine-composite brain-mip brain-phong brain-composite engine-rtl; do echo "  $out/$f.png"; done
+for f in engine-phong engine-composite brain-mip brain-phong brain-composite engine-phong-subvoxel \
+  brain-phong-subvoxel engine-rtl; do echo "  $out/$f.png"; done
