@@ -30,6 +30,8 @@ void require_same(const FrameResult& model, const FrameResult& fast) {
     REQUIRE(f.hit_b == m.hit_b);
     REQUIRE(f.hit_k == m.hit_k);
     REQUIRE(f.mean88 == m.mean88);
+    REQUIRE(f.step_a == m.step_a);
+    REQUIRE(f.step_b == m.step_b);
   }
   REQUIRE(fast.image.w == model.image.w);
   REQUIRE(fast.image.h == model.image.h);
@@ -85,9 +87,14 @@ TEST_CASE("fast: equals the stage model on random volumes, views, modes and opti
       o.tf = tvr::tf_preset(tfs[any(rng) % 3]);
       o.tf_set = true;
       o.bilinear = any(rng) % 2 != 0;
+      o.opacity_correction = any(rng) % 4 != 0;
+      o.subvoxel = o.mode == tvr::Mode::FirstHit && any(rng) % 4 == 0;
       if ((o.mode == tvr::Mode::FirstHit || o.mode == tvr::Mode::Composite) && any(rng) % 3 != 0) {
         o.shade = true;
-        o.normals = any(rng) % 2 ? tvr::NormalMethod::Polygon : tvr::NormalMethod::Gradient;
+        const tvr::NormalMethod methods[] = {tvr::NormalMethod::PolygonSum, tvr::NormalMethod::PolygonMean,
+                                             tvr::NormalMethod::Gradient, tvr::NormalMethod::Sobel};
+        o.normals = methods[any(rng) % 4];
+        o.white_material = o.mode == tvr::Mode::FirstHit && any(rng) % 3 == 0;
         o.smooth_k = (any(rng) % 3) * 2 + 1;  // 1 -> off below
         if (o.smooth_k == 1) o.smooth_k = 0;
         o.smooth_thr = 2 * unit(rng) - 1;

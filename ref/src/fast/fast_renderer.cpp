@@ -498,6 +498,7 @@ const uint8_t* PreparedVolume::permuted(uint32_t k_axis) {
 
 FastRenderer::FastRenderer(const Volume& vol, int threads) : prepared_(vol) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  threads_ = threads;
   pool_ = std::make_unique<ThreadPool>(threads);
 }
 
@@ -510,6 +511,9 @@ FrameResult FastRenderer::render(const FrameConfig& cfg) {
   check(cfg, vol);
   if (cfg.op == Op::Slice) {
     res.image = slice_image(cfg, vol);
+  } else if (cfg.subvoxel) {
+    // The ray loops here have no sub-voxel first hit (yet): the stage model renders it.
+    res = render_frame(cfg, vol, threads_);
   } else {
     if (cfg.lanes < 1 || cfg.lanes > kMaxLanes) throw Error("render: P = " + std::to_string(cfg.lanes) + " lanes is out of range");
     const Frame f(cfg, prepared_.bricks(), prepared_.permuted(cfg.k_axis));

@@ -201,7 +201,7 @@ Image render_rays(const Volume& vol, const View& view, const RenderOptions& opti
         glm::dvec3 nrm(0.0);
         if (!r.surf) {
           nrm = V;
-        } else if (options.normals == NormalMethod::Gradient) {
+        } else if (options.normals == NormalMethod::Gradient || options.normals == NormalMethod::Sobel) {
           nrm = -smp.gradient(r.surf_idx);
         } else {
           // Five polygons of the neighbours' hit points (world), oriented towards the viewer.
