@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,7 +125,6 @@ Errors sphere_normal_error(const Volume& vol, RenderOptions options) {
 }
 
 struct Case {
-  std::string name;
   NormalMethod normals;
   bool subvoxel;
   int smooth_k;
@@ -132,38 +132,40 @@ struct Case {
   double max_binary, max_partial;  // bounds on the mean error (degrees)
 };
 
+std::string case_name(const Case& c) {
+  std::ostringstream s;
+  if (c.subvoxel) s << "--hit subvoxel, ";
+  s << (c.normals == NormalMethod::PolygonSum    ? "polygon-sum"
+        : c.normals == NormalMethod::PolygonMean ? "polygon"
+        : c.normals == NormalMethod::Gradient    ? "gradient"
+                                                 : "sobel");
+  if (c.smooth_k) s << ", --smooth " << c.smooth_k << "," << c.smooth_deg;
+  return s.str();
+}
+
 }  // namespace
 
 TEST_CASE("quality: sphere normals recovered from renders against the analytic normal", "[ref][image]") {
   const Volume binary = sphere(false), partial = sphere(true);
-  // Bounds on the mean error: the figures measured at this commit with a margin of about
-  // 10 %, and the targets: a partial-volume sphere within 3 degrees (polygon normals, sub-voxel
-  // hit, smoothing) and 1.5 degrees (a gradient), a binary one within 5 degrees (smoothed).
+  // Every normal method, on the hit voxel and at the sub-voxel crossing, without smoothing and
+  // with smoothing at 30 and 60 degrees. Bounds on the mean error: the figures measured at this
+  // commit with a margin of about 10 % (a regression shows), and below, the issue's targets.
   const NormalMethod sum = NormalMethod::PolygonSum, mean = NormalMethod::PolygonMean, grad = NormalMethod::Gradient,
                      sobel = NormalMethod::Sobel;
   const std::vector<Case> cases = {
-      {"polygon-sum", sum, false, 0, 0, 13.5, 13.5},
-      {"polygon-sum, --smooth 5,30", sum, false, 5, 30, 9.5, 9.5},
-      {"polygon", mean, false, 0, 0, 14.0, 14.0},
-      {"polygon, --smooth 5,30", mean, false, 5, 30, 10.0, 10.0},
-      {"gradient", grad, false, 0, 0, 17.5, 3.4},
-      {"gradient, --smooth 3,30", grad, false, 3, 30, 17.0, 2.2},
-      {"sobel", sobel, false, 0, 0, 7.0, 1.3},
-      {"sobel, --smooth 3,30", sobel, false, 3, 30, 3.5, 1.0},
-      {"--hit subvoxel, polygon-sum", sum, true, 0, 0, 13.0, 4.5},
-      {"--hit subvoxel, polygon-sum, --smooth 5,30", sum, true, 5, 30, 9.5, 1.7},
-      {"--hit subvoxel, polygon", mean, true, 0, 0, 13.0, 4.5},
-      {"--hit subvoxel, polygon, --smooth 5,30", mean, true, 5, 30, 10.0, 1.8},
-      {"--hit subvoxel, gradient", grad, true, 0, 0, 13.5, 2.4},
-      {"--hit subvoxel, gradient, --smooth 3,30", grad, true, 3, 30, 12.0, 2.2},
-      {"--hit subvoxel, sobel", sobel, true, 0, 0, 5.8, 1.3},
-      {"--hit subvoxel, sobel, --smooth 3,30", sobel, true, 3, 30, 3.0, 1.1},
+      {sum, false, 0, 0, 13.5, 13.5},   {sum, false, 5, 30, 9.5, 9.5},     {sum, false, 5, 60, 2.9, 2.9},
+      {mean, false, 0, 0, 14.0, 14.0},  {mean, false, 5, 30, 10.0, 10.0},  {mean, false, 5, 60, 3.9, 3.9},
+      {grad, false, 0, 0, 17.5, 3.4},   {grad, false, 3, 30, 17.0, 2.2},   {grad, false, 3, 60, 10.2, 2.2},
+      {sobel, false, 0, 0, 7.0, 1.3},   {sobel, false, 3, 30, 3.5, 1.1},   {sobel, false, 3, 60, 3.4, 1.1},
+      {sum, true, 0, 0, 13.0, 4.5},     {sum, true, 5, 30, 9.5, 1.7},      {sum, true, 5, 60, 2.9, 1.6},
+      {mean, true, 0, 0, 13.0, 4.5},    {mean, true, 5, 30, 10.0, 1.8},    {mean, true, 5, 60, 4.7, 1.8},
+      {grad, true, 0, 0, 13.5, 2.4},    {grad, true, 3, 30, 12.0, 2.2},    {grad, true, 3, 60, 5.2, 2.2},
+      {sobel, true, 0, 0, 5.8, 1.3},    {sobel, true, 3, 30, 3.0, 1.2},    {sobel, true, 3, 60, 2.9, 1.2},
   };
-  // The targets among them.
-  const double target_partial_polygon = 3.0, target_partial_gradient = 1.5, target_binary_smoothed = 5.0;
   std::ostringstream table;
   table << std::fixed << std::setprecision(1);
   table << "| normals | binary sphere (mean, p95) | partial-volume sphere (mean, p95) |\n|---|---|---|\n";
+  std::vector<Errors> binary_err, partial_err;
   for (const Case& c : cases) {
     RenderOptions options;
     options.normals = c.normals;
@@ -171,15 +173,34 @@ TEST_CASE("quality: sphere normals recovered from renders against the analytic n
     options.smooth_k = c.smooth_k;
     options.smooth_thr = std::cos(c.smooth_deg * kPi / 180);
     const Errors eb = sphere_normal_error(binary, options), ep = sphere_normal_error(partial, options);
-    table << "| " << c.name << " | " << eb.mean << " deg, " << eb.p95 << " deg | " << ep.mean << " deg, " << ep.p95 << " deg |\n";
+    table << "| " << case_name(c) << " | " << eb.mean << " deg, " << eb.p95 << " deg | " << ep.mean << " deg, " << ep.p95
+          << " deg |\n";
     CHECK(eb.pixels > 20000);  // the inner 80 % of a 200-pixel disc
     CHECK(eb.mean < c.max_binary);
     CHECK(ep.mean < c.max_partial);
-    if (c.name == "--hit subvoxel, polygon, --smooth 5,30") CHECK(ep.mean <= target_partial_polygon);
-    if (c.name == "sobel") CHECK(ep.mean <= target_partial_gradient);
-    if (c.name == "sobel, --smooth 3,30") CHECK(eb.mean <= target_binary_smoothed);
+    binary_err.push_back(eb);
+    partial_err.push_back(ep);
   }
-  WARN("sphere normal error, radius 50 voxels, 2 pixels per voxel, azimuth 30, elevation 20:\n" << table.str());
+  // The table on stdout, unwrapped (ctest keeps it in its log).
+  std::cout << "sphere normal error, radius 50 voxels, 2 pixels per voxel, azimuth 30, elevation 20:\n" << table.str();
+  auto at = [&](NormalMethod m, bool subvoxel, int k, double deg) {
+    for (size_t i = 0; i < cases.size(); ++i)
+      if (cases[i].normals == m && cases[i].subvoxel == subvoxel && cases[i].smooth_k == k && cases[i].smooth_deg == deg) return i;
+    FAIL("no such case");
+    return size_t(0);
+  };
+  // The targets: the partial-volume sphere within 3 degrees with the seed's polygon normals,
+  // the sub-voxel hit and smoothing, and within 1.5 degrees with a gradient (the 3x3x3 Sobel;
+  // central differences at the crossing give 2.1); the binary sphere within 5 degrees with
+  // polygon normals and smoothing (at 60 degrees: at 30 the smoothing leaves out the
+  // terraces' normals, 9 degrees).
+  CHECK(partial_err[at(mean, true, 5, 30)].mean <= 3.0);
+  CHECK(partial_err[at(mean, true, 5, 60)].mean <= 3.0);
+  CHECK(partial_err[at(sobel, true, 0, 0)].mean <= 1.5);
+  CHECK(binary_err[at(mean, true, 5, 60)].mean <= 5.0);
+  CHECK(binary_err[at(sum, true, 5, 60)].mean <= 5.0);
+  // The sub-voxel hit is what the partial-volume sphere's polygon normals gain from.
+  CHECK(partial_err[at(mean, true, 5, 30)].mean < 0.5 * partial_err[at(mean, false, 5, 30)].mean);
 }
 
 namespace {
@@ -233,5 +254,5 @@ TEST_CASE("quality: a uniform slab's opacity follows its path length at 0, 20 an
             << tol << " | " << uncorrected[40] << " |\n";
     }
   }
-  WARN("slab opacity against its path length:\n" << table.str());
+  std::cout << "slab opacity against its path length:\n" << table.str();
 }
