@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tvr/regmap.h"
 #include "tvr/renderer.h"
 #include "tvr/volume.h"
 #include "tvr/view.h"
@@ -255,4 +256,43 @@ TEST_CASE("quality: a uniform slab's opacity follows its path length at 0, 20 an
     }
   }
   std::cout << "slab opacity against its path length:\n" << table.str();
+}
+
+TEST_CASE("quality: the register map refuses the options the core does not have", "[ref]") {
+  const Volume vol = make_phantom("sphere:32");
+  View view;
+  view.vpn = {0.3, 0.2, 1};
+  view.vup = {0, 1, 0};
+  RenderOptions base;
+  base.mode = Mode::FirstHit;
+  base.shade = true;
+  base.light_set = true;
+  // What the core has: polygon-sum and gradient normals on the hit voxel, the value as material.
+  for (NormalMethod m : {NormalMethod::PolygonSum, NormalMethod::Gradient}) {
+    RenderOptions o = base;
+    o.normals = m;
+    CHECK_NOTHROW(register_writes(make_frame_config(vol, view, o)));
+  }
+  // Opacity correction is in the TF table the host writes: the core has it.
+  RenderOptions composite = base;
+  composite.mode = Mode::Composite;
+  composite.opacity_correction = true;
+  CHECK_NOTHROW(register_writes(make_frame_config(vol, view, composite)));
+  // Each option the core lacks is an error that names its flag, never a frame without it.
+  struct Refused {
+    const char* flag;
+    void (*set)(RenderOptions&);
+  };
+  const Refused refused[] = {
+      {"--hit subvoxel", [](RenderOptions& o) { o.subvoxel = true; }},
+      {"--material white", [](RenderOptions& o) { o.white_material = true; }},
+      {"--normals polygon)", [](RenderOptions& o) { o.normals = NormalMethod::PolygonMean; }},
+      {"--normals sobel", [](RenderOptions& o) { o.normals = NormalMethod::Sobel; }},
+  };
+  for (const Refused& r : refused) {
+    RenderOptions o = base;
+    r.set(o);
+    const FrameConfig cfg = make_frame_config(vol, view, o);
+    CHECK_THROWS_WITH(register_writes(cfg), Catch::Contains("register map: the core has no") && Catch::Contains(r.flag));
+  }
 }
