@@ -24,9 +24,12 @@ const std::set<std::string> kAnyScope = {"--phantom", "--dims", "--type", "--spa
                                          "--downsample", "--viewport", "--lanes", "--threads"};
 const std::set<std::string> kSliceOnly = {"--origin", "--axes", "--trilinear"};
 // The built-in switches (flags without a value) and the viewer's own.
-const std::set<std::string> kSwitches = {"--no-leap", "--trilinear", "--stats", "--help", "--rtl"};
+const std::set<std::string> kSwitches = {"--no-leap", "--no-opacity-correction", "--trilinear", "--stats", "--help", "--rtl"};
 // Render flags that need shading or a mode, dropped when the state does not have it.
-const std::set<std::string> kShadingFlags = {"--normals", "--light", "--ka", "--kd", "--ks", "--shininess", "--max-jump"};
+const std::set<std::string> kShadingFlags = {"--normals", "--material", "--light", "--ka", "--kd", "--ks", "--shininess", "--max-jump"};
+// Render flags of one mode only.
+const std::set<std::string> kFirstHitFlags = {"--hit", "--material"};
+const std::set<std::string> kCompositeFlags = {"--opacity-limit", "--no-opacity-correction"};
 
 // The shortest of %.6g / %.17g that reads back as the same double.
 std::string num(double v) {
@@ -98,7 +101,8 @@ std::vector<std::string> command_args(const std::string& source, const FlagList&
     const bool keep = kAnyScope.count(flag) || (slice ? kSliceOnly.count(flag) > 0 : !kSliceOnly.count(flag));
     if (!keep) continue;
     if (!slice && kShadingFlags.count(flag) && !shade) continue;
-    if (!slice && flag == "--opacity-limit" && s.mode != "composite") continue;
+    if (!slice && kFirstHitFlags.count(flag) && s.mode != "firsthit") continue;
+    if (!slice && kCompositeFlags.count(flag) && s.mode != "composite") continue;
     a.push_back(flag);
     if (!value.empty() || !kSwitches.count(flag)) a.push_back(value);
   }

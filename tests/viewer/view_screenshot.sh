@@ -80,6 +80,11 @@ if [ -n "$rtl" ]; then
 fi
 check engine-phong 1 30 3 15 render "$engine" --elevation 20 --mode firsthit --threshold 80 --shading phong
 check engine-composite 1 -40 2 25 render "$engine" --elevation 10 --mode composite --tf ct-bone
+# The quality options pass through (each mode's own, and a switch that takes no value).
+check engine-subvoxel 1 30 2 15 render "$engine" --viewport 128x128 --elevation 20 --mode firsthit --threshold 80 \
+  --hit subvoxel --shading phong --normals sobel --material white
+check engine-uncorrected 1 -40 2 25 render "$engine" --viewport 128x128 --elevation 10 --mode composite --tf ct-bone \
+  --no-opacity-correction
 check brain-mip 2 60 4 10 render "$brain" --viewport 200x160 --elevation 0 --vup 0,-1,0 --mode mip
 check brain-slice 1 0 1 0 slice "$brain" --preset sagittal --position 0.4
 echo "view_screenshot: all passed"
