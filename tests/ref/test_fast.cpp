@@ -88,7 +88,7 @@ TEST_CASE("fast: equals the stage model on random volumes, views, modes and opti
       o.tf_set = true;
       o.bilinear = any(rng) % 2 != 0;
       o.opacity_correction = any(rng) % 4 != 0;
-      o.subvoxel = o.mode == tvr::Mode::FirstHit && any(rng) % 4 == 0;
+      o.subvoxel = o.mode == tvr::Mode::FirstHit && any(rng) % 2 == 0;
       if ((o.mode == tvr::Mode::FirstHit || o.mode == tvr::Mode::Composite) && any(rng) % 3 != 0) {
         o.shade = true;
         const tvr::NormalMethod methods[] = {tvr::NormalMethod::PolygonSum, tvr::NormalMethod::PolygonMean,
@@ -118,7 +118,7 @@ TEST_CASE("fast: equals the stage model on the engine CT, the benchmark frames a
     tvr::View view;
     tvr::view_from_angles(az, 25, view);
     view.viewport_w = view.viewport_h = 160;
-    tvr::RenderOptions composite, firsthit, mip;
+    tvr::RenderOptions composite, firsthit, subvoxel, mip;
     composite.mode = tvr::Mode::Composite;
     composite.tf = tvr::tf_preset("ct-bone");
     composite.tf_set = true;
@@ -126,13 +126,49 @@ TEST_CASE("fast: equals the stage model on the engine CT, the benchmark frames a
     firsthit.threshold = 80;
     firsthit.shade = true;
     firsthit.smooth_k = 3;
+    // The sub-voxel hit: leaps into non-empty bricks re-read their last step.
+    subvoxel = firsthit;
+    subvoxel.subvoxel = true;
+    subvoxel.normals = az % 180 == 40 ? tvr::NormalMethod::PolygonMean : tvr::NormalMethod::Sobel;
     mip.mode = tvr::Mode::Mip;
-    for (const tvr::RenderOptions* o : {&composite, &firsthit, &mip}) {
+    for (const tvr::RenderOptions* o : {&composite, &firsthit, &subvoxel, &mip}) {
       const tvr::FrameConfig cfg = tvr::make_frame_config(vol, view, *o);
-      INFO("azimuth " << az << ", mode " << int(o->mode));
+      INFO("azimuth " << az << ", mode " << int(o->mode) << ", sub-voxel " << o->subvoxel);
       require_same(tvr::render_frame(cfg, vol, 2), fast.render(cfg));
     }
   }
+}
+
+TEST_CASE("fast: the sub-voxel hit after a leap reads the sample before the hit", "[ref][image]") {
+  // A slab of 200 over z in [16, 48) (brick boundaries) in a background of noise below the
+  // threshold: rays leap the empty background bricks and hit the slab at a brick's first step,
+  // where the sample before the hit (a leaped step) decides the crossing.
+  std::mt19937 rng(16);
+  std::uniform_int_distribution<int> noise(0, 90);
+  tvr::Volume vol;
+  vol.dims = {40, 40, 64};
+  vol.name = "slab in noise";
+  vol.data.resize(vol.size());
+  for (int z = 0; z < 64; ++z)
+    for (int i = 0; i < 40 * 40; ++i) vol.data[size_t(z) * 1600 + size_t(i)] = uint8_t(z >= 16 && z < 48 ? 200 : noise(rng));
+  tvr::FastRenderer fast(vol, 2);
+  size_t leaps = 0;
+  for (const auto& d : {std::array<double, 3>{0.3, 0.2, 1}, {-0.5, 0.4, -1}, {0.1, -0.7, 1}}) {
+    for (uint32_t lanes : {1u, 4u, 8u}) {
+      tvr::RenderOptions o;
+      o.threshold = 100;
+      o.subvoxel = true;
+      o.lanes = lanes;
+      o.shade = true;
+      o.normals = lanes == 4 ? tvr::NormalMethod::Gradient : tvr::NormalMethod::PolygonMean;
+      const tvr::FrameConfig cfg = tvr::make_frame_config(vol, tvr_test::view_along(d[0], d[1], d[2]), o);
+      INFO("view " << d[0] << "," << d[1] << "," << d[2] << ", P " << lanes);
+      const FrameResult model = tvr::render_frame(cfg, vol, 1);
+      require_same(model, fast.render(cfg));
+      leaps += model.stats.leaps;
+    }
+  }
+  CHECK(leaps > 0);
 }
 
 TEST_CASE("fast: errors as the stage model", "[ref]") {

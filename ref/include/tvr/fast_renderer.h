@@ -45,7 +45,6 @@ class FastRenderer {
   FastRenderer(const Volume& vol, int threads);
   ~FastRenderer();
   // As render_frame(cfg, vol, threads); stats.ms includes any preparation this frame needed.
-  // A sub-voxel first hit (cfg.subvoxel) is rendered by render_frame itself.
   FrameResult render(const FrameConfig& cfg);
   // ms spent preparing the volume so far, over every frame.
   double prepare_ms() const { return prepared_.prepare_ms(); }
@@ -53,7 +52,6 @@ class FastRenderer {
  private:
   PreparedVolume prepared_;
   std::unique_ptr<ThreadPool> pool_;
-  int threads_ = 1;
 };
 
 }  // namespace tvr

@@ -125,12 +125,19 @@ struct Lane {
   uint32_t acc_a = 0, acc_r = 0, acc_g = 0, acc_b = 0;
   uint32_t value = 0;
   int32_t hit_s = kNoHit;
+  // Sub-voxel firsthit: the last sample below the threshold; at the hit, how far back the
+  // crossing lies (1/256 step) and whether the sample before the hit was read.
+  int32_t prev_s = -2;
+  uint32_t prev_v = 0;
+  uint32_t back = 0;
+  bool has_prev = false;
 };
 
 constexpr uint32_t kMaxLanes = 8;
 
-// Compositor::sample for mode M; not_done counts the lanes still running.
-template <Mode M>
+// Compositor::sample for mode M (SV: firsthit with the sub-voxel hit); not_done counts the
+// lanes still running.
+template <Mode M, bool SV>
 inline void sample(const Frame& f, Lane& l, uint32_t v, uint32_t s, uint32_t& not_done) {
   if (l.done) return;
   if constexpr (M == Mode::FirstHit) {
@@ -139,6 +146,14 @@ inline void sample(const Frame& f, Lane& l, uint32_t v, uint32_t s, uint32_t& no
       l.hit_s = int32_t(s);
       l.done = true;
       --not_done;
+      if constexpr (SV) {
+        l.has_prev = l.prev_s + 1 == int32_t(s);
+        const uint32_t pv = l.has_prev ? l.prev_v : 0;
+        l.back = f.cfg.threshold > pv ? ((v - f.cfg.threshold) << 8) / (v - pv) : 0;
+      }
+    } else if constexpr (SV) {
+      l.prev_s = int32_t(s);
+      l.prev_v = v;
     }
   } else if constexpr (M == Mode::Average) {
     l.sum += v;
@@ -222,7 +237,7 @@ inline uint32_t boundary(const Frame& f, uint32_t s, int32_t i_lo, int32_t j, in
   return std::min({s_k, s_a, s_b});
 }
 
-template <Mode M>
+template <Mode M, bool SV>
 BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
   BpPixel p;
   if (l.hit_s != kNoHit) {
@@ -231,6 +246,14 @@ BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
     p.hit_a = uint16_t(a + f.tpl_a[s]);
     p.hit_b = uint16_t(j + f.tpl_b[s]);
     p.hit_k = uint16_t(f.k_of_s[s]);
+    if constexpr (SV) {
+      // U8.8 depth of the crossing; the step from the sample before the hit to the hit.
+      p.depth = uint16_t(s * 256 > l.back ? s * 256 - l.back : 0);
+      if (l.has_prev) {
+        p.step_a = int8_t(f.tpl_a[s] - f.tpl_a[s - 1]);
+        p.step_b = int8_t(f.tpl_b[s] - f.tpl_b[s - 1]);
+      }
+    }
   }
   if constexpr (M == Mode::FirstHit) {
     p.rgba = gray_rgba(l.value);
@@ -248,8 +271,9 @@ BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
   return p;
 }
 
-// Base-plane rows r0 .. r1-1: every bundle walked as LeapTraverser walks it.
-template <Mode M>
+// Base-plane rows r0 .. r1-1: every bundle walked as LeapTraverser walks it (SV: sub-voxel
+// firsthit, whose first SAMPLE after a LEAP re-reads the leap's last step).
+template <Mode M, bool SV = false>
 void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, FrameStats& st) {
   const FrameConfig& cfg = f.cfg;
   const uint32_t p = f.lanes;
@@ -289,6 +313,7 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
       uint32_t s = std::max(in_a, in_b);
       const uint32_t s_end = std::min(out_a, out_b);
       uint32_t run_end = s;
+      bool after_leap = false;
       const ptrdiff_t base = ptrdiff_t(i_lo) + ptrdiff_t(na) * j;
 
       // Section 5: the walk.
@@ -300,7 +325,7 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
         if (s < run_end) {  // a non-empty brick run: every lane inside
           do {
             const uint8_t* v = f.vox + (base + f.offset[s]);
-            for (uint32_t l = 0; l < p; ++l) sample<M>(f, lanes[l], v[l], s, not_done);
+            for (uint32_t l = 0; l < p; ++l) sample<M, SV>(f, lanes[l], v[l], s, not_done);
             samples += p;
             ++s;
           } while (s < run_end && not_done != 0);
@@ -315,20 +340,28 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
             leap_steps += s_next - s;
             leap<M>(lanes, p, s_next - s);
             s = s_next;
+            after_leap = SV;
             continue;
           }
           run_end = s_next;
+        }
+        if (SV && after_leap) {  // every lane was inside at the leap's last step
+          after_leap = false;
+          const uint8_t* v = f.vox + (base + f.offset[s - 1]);
+          for (uint32_t l = 0; l < p; ++l) sample<M, SV>(f, lanes[l], v[l], s - 1, not_done);
+          samples += p;
+          continue;
         }
         const ptrdiff_t at = base + f.offset[s];
         for (uint32_t l = 0; l < p; ++l) {
           const int32_t a = a_lo + int32_t(l);
           if (a < 0 || a >= na) continue;
           ++samples;
-          sample<M>(f, lanes[l], f.vox[at + ptrdiff_t(l)], s, not_done);
+          sample<M, SV>(f, lanes[l], f.vox[at + ptrdiff_t(l)], s, not_done);
         }
         ++s;
       }
-      for (uint32_t l = 0; l < live; ++l) out[col + l] = pixel<M>(f, lanes[l], i_lo + int32_t(l), j);
+      for (uint32_t l = 0; l < live; ++l) out[col + l] = pixel<M, SV>(f, lanes[l], i_lo + int32_t(l), j);
     }
   }
   st.bundles += uint64_t(r1 - r0) * per_row;
@@ -363,7 +396,10 @@ BasePlaneImage base_plane(const Frame& f, ThreadPool& pool, FrameStats& stats) {
     });
   };
   switch (cfg.mode) {
-    case Mode::FirstHit: rows(render_rows<Mode::FirstHit>); break;
+    case Mode::FirstHit:
+      if (cfg.subvoxel) rows(render_rows<Mode::FirstHit, true>);
+      else rows(render_rows<Mode::FirstHit>);
+      break;
     case Mode::Average: rows(render_rows<Mode::Average>); break;
     case Mode::Mip: rows(render_rows<Mode::Mip>); break;
     case Mode::MinIp: rows(render_rows<Mode::MinIp>); break;
@@ -498,7 +534,6 @@ const uint8_t* PreparedVolume::permuted(uint32_t k_axis) {
 
 FastRenderer::FastRenderer(const Volume& vol, int threads) : prepared_(vol) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  threads_ = threads;
   pool_ = std::make_unique<ThreadPool>(threads);
 }
 
@@ -511,9 +546,6 @@ FrameResult FastRenderer::render(const FrameConfig& cfg) {
   check(cfg, vol);
   if (cfg.op == Op::Slice) {
     res.image = slice_image(cfg, vol);
-  } else if (cfg.subvoxel) {
-    // The ray loops here have no sub-voxel first hit (yet): the stage model renders it.
-    res = render_frame(cfg, vol, threads_);
   } else {
     if (cfg.lanes < 1 || cfg.lanes > kMaxLanes) throw Error("render: P = " + std::to_string(cfg.lanes) + " lanes is out of range");
     const Frame f(cfg, prepared_.bricks(), prepared_.permuted(cfg.k_axis));
