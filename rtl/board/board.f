@@ -7,3 +7,8 @@ tvr_bram_volume.sv
 tvr_axi_read_master.sv
 tvr_reset_sync.sv
 tvr_board_core.sv
+tvr_tmds_encoder.sv
+tvr_video_timing.sv
+tvr_tmds_serializer.sv
+tvr_dvi_out.sv
+tvr_sdram_ctrl.sv

@@ -4,6 +4,9 @@
 # build, tvr_icebreaker_tests (ctest prefix "rtl/").
 set(TVR_BOARD_RTL ${CMAKE_SOURCE_DIR}/rtl/board)
 
+# The I/O blocks (DVI out, SDRAM): their own executable, tvr_board_io_tests.
+include(${CMAKE_CURRENT_LIST_DIR}/units_board_io.cmake)
+
 add_executable(tvr_board_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
                ${CMAKE_CURRENT_LIST_DIR}/test_axi_read_master.cpp)
 target_include_directories(tvr_board_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR})

@@ -1,0 +1,370 @@
+// The SDRAM data-sheet model (tb/sdram_model.h) and rtl/board/tvr_sdram_ctrl.sv.
+// 1. The model's checker on hand-written command sequences: a legal one passes and reads back
+//    what it wrote; each deliberately wrong one (tRCD, tRP, tRAS, tRC, tRRD, tWR, tMRD short, a
+//    command in the power-up wait, ACTIVE before the initialisation, READ / WRITE to a closed
+//    row, ACTIVE to an open bank, REFRESH with a row open, a missed refresh, bus contention, a
+//    CAS latency too fast for the clock) is caught as its own kind.
+// 2. The controller against the model under random read/write traffic (whole address space and
+//    a few hot rows, bursts of 1..32), longer than the 64 ms refresh window: every read word
+//    equals a plain C++ memory, no fault; bandwidth printed, also for sequential 512-byte lines.
+// 3. A controller built with too short tRCD and tRP: the model catches it.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <deque>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "Vsdram_ctrl_cl2.h"
+#include "Vsdram_ctrl_cl3.h"
+#include "Vsdram_ctrl_bad.h"
+#include "sdram_model.h"
+
+using tvr_tb::SdramFault;
+using tvr_tb::SdramModel;
+using tvr_tb::SdramPins;
+using tvr_tb::SdramTiming;
+
+namespace {
+
+// ---- 1. hand-written sequences (100 MHz: 10 ns per edge) ----
+struct Seq {
+  SdramModel m;
+  explicit Seq(SdramTiming t = SdramTiming{}) : m(t) {}
+  void cmd(bool ras, bool cas, bool we, unsigned ba = 0, unsigned a = 0, uint16_t dq = 0,
+           bool oe = false, unsigned dqm = 0) {
+    SdramPins p;
+    p.cs_n = false;
+    p.ras_n = !ras;
+    p.cas_n = !cas;
+    p.we_n = !we;
+    p.ba = ba;
+    p.a = a;
+    p.dq = dq;
+    p.dq_oe = oe;
+    p.dqm = dqm;
+    m.tick(p);
+  }
+  void nop(int n = 1, bool oe = false, uint16_t dq = 0) {
+    for (int i = 0; i < n; ++i) {
+      SdramPins p;
+      p.dq_oe = oe;
+      p.dq = dq;
+      m.tick(p);
+    }
+  }
+  void active(unsigned ba, unsigned row) { cmd(true, false, false, ba, row); }
+  void read(unsigned ba, unsigned col) { cmd(false, true, false, ba, col); }
+  void write(unsigned ba, unsigned col, uint16_t dq) { cmd(false, true, true, ba, col, dq, true); }
+  void precharge(unsigned ba, bool all = false) { cmd(true, false, true, ba, all ? 0x400 : 0); }
+  void refresh() { cmd(true, true, false); }
+  void mode(unsigned a) { cmd(true, true, true, 0, a); }
+  // Power-up wait, precharge all, 8 refreshes, mode (burst 8, CAS latency cl).
+  void init(unsigned cl = 2) {
+    nop(20000);
+    precharge(0, true);
+    nop(2);
+    for (int i = 0; i < 8; ++i) { refresh(); nop(6); }
+    mode((cl << 4) | 3);
+    nop(1);
+  }
+  bool only(SdramFault k) const {
+    if (m.faults().empty()) return false;
+    for (const auto& f : m.faults()) if (f.kind != k) return false;
+    return true;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("sdram model: a legal sequence passes and reads back its writes", "[rtl]") {
+  Seq s;
+  s.init();
+  s.active(1, 77);
+  s.nop(2);
+  s.write(1, 16, 0x1111);  // 3 cycles after ACTIVE: 30 ns >= tRCD 21 ns
+  for (int i = 1; i < 8; ++i) s.nop(1, true, uint16_t(0x1111 * (i + 1)));
+  s.nop(9);
+  s.read(1, 16);
+  std::vector<uint16_t> got;
+  for (int i = 0; i < 12; ++i) {
+    bool valid;
+    const uint16_t v = s.m.dq_for_edge(s.m.edge(), &valid);
+    if (valid) got.push_back(v);
+    s.nop();
+  }
+  s.precharge(1);
+  s.nop(3);
+  s.refresh();
+  INFO(s.m.first_fault());
+  CHECK(s.m.faults().empty());
+  REQUIRE(got.size() == 8);
+  for (int i = 0; i < 8; ++i) CHECK(got[size_t(i)] == uint16_t(0x1111 * (i + 1)));
+  CHECK(s.m.at(1, 77, 23) == 0x8888);
+}
+
+TEST_CASE("sdram model: each wrong command sequence is caught", "[rtl]") {
+  SECTION("tRCD too short") {
+    Seq s; s.init(); s.active(0, 5); s.nop(1); s.read(0, 0); s.nop(12);
+    CHECK(s.only(SdramFault::kTrcd));
+  }
+  SECTION("read to a closed row") {
+    Seq s; s.init(); s.active(0, 5); s.nop(4); s.read(2, 0); s.nop(12);
+    CHECK(s.only(SdramFault::kClosedRow));
+  }
+  SECTION("write after precharge (closed row)") {
+    Seq s; s.init(); s.active(3, 5); s.nop(6); s.precharge(3); s.nop(3); s.write(3, 8, 1); s.nop(8, true);
+    CHECK(s.only(SdramFault::kClosedRow));
+  }
+  SECTION("tRP too short") {
+    Seq s; s.init(); s.active(0, 5); s.nop(6); s.precharge(0); s.nop(1); s.active(0, 6); s.nop(4);
+    CHECK(s.only(SdramFault::kTrp));
+  }
+  SECTION("tRAS too short") {
+    Seq s; s.init(); s.active(0, 5); s.nop(2); s.precharge(0); s.nop(4);
+    CHECK(s.only(SdramFault::kTras));
+  }
+  SECTION("tRC too short (tRAS and tRP met)") {
+    // PRECHARGE 50 ns after ACTIVE (tRAS 44), ACTIVE 30 ns later (tRP 21): 80 ns from the
+    // first ACTIVE, legal at tRC 66 ns, caught on a chip with tRC 90 ns.
+    Seq s; s.init(); s.active(0, 5); s.nop(4); s.precharge(0); s.nop(2); s.active(0, 6); s.nop(4);
+    SdramTiming t; t.trc = 90000;
+    Seq u(t); u.init(); u.active(0, 5); u.nop(4); u.precharge(0); u.nop(2); u.active(0, 6); u.nop(4);
+    CHECK(s.m.faults().empty());
+    CHECK(u.only(SdramFault::kTrc));
+  }
+  SECTION("tRRD too short") {
+    Seq s; s.init(); s.active(0, 5); s.active(1, 5); s.nop(4);
+    CHECK(s.only(SdramFault::kTrrd));
+  }
+  SECTION("tWR too short") {
+    Seq s; s.init(); s.active(0, 5); s.nop(6); s.write(0, 0, 1); s.nop(7, true); s.precharge(0); s.nop(4);
+    CHECK(s.only(SdramFault::kTwr));
+  }
+  SECTION("tMRD too short") {
+    Seq s;
+    s.nop(20000); s.precharge(0, true); s.nop(2);
+    for (int i = 0; i < 8; ++i) { s.refresh(); s.nop(6); }
+    s.mode(0x23); s.active(0, 1); s.nop(4);
+    CHECK(s.only(SdramFault::kTmrd));
+  }
+  SECTION("a command in the power-up wait") {
+    Seq s; s.nop(100); s.precharge(0, true); s.nop(4);
+    CHECK(s.only(SdramFault::kPowerUp));
+  }
+  SECTION("ACTIVE before the initialisation is complete (3 refreshes of 8)") {
+    Seq s;
+    s.nop(20000); s.precharge(0, true); s.nop(2);
+    for (int i = 0; i < 3; ++i) { s.refresh(); s.nop(6); }
+    s.mode(0x23); s.nop(2); s.active(0, 1); s.nop(4);
+    CHECK(s.only(SdramFault::kInit));
+  }
+  SECTION("ACTIVE to a bank with a row open") {
+    Seq s; s.init(); s.active(0, 5); s.nop(8); s.active(0, 6); s.nop(4);
+    CHECK(s.only(SdramFault::kRowOpen));
+  }
+  SECTION("REFRESH with a row open") {
+    Seq s; s.init(); s.active(2, 5); s.nop(8); s.refresh(); s.nop(8);
+    CHECK(s.only(SdramFault::kBanksOpen));
+  }
+  SECTION("bus contention: WRITE right after a READ") {
+    Seq s; s.init(); s.active(0, 5); s.nop(3); s.read(0, 0); s.nop(3); s.write(0, 8, 1); s.nop(7, true); s.nop(4);
+    CHECK(s.only(SdramFault::kContention));
+  }
+  SECTION("CAS latency 2 at 7.5 ns") {
+    SdramTiming t; t.tck_ps = 7500;
+    Seq s(t); s.nop(30000); s.precharge(0, true); s.nop(3);
+    for (int i = 0; i < 8; ++i) { s.refresh(); s.nop(9); }
+    s.mode(0x23); s.nop(3);
+    CHECK(s.only(SdramFault::kMode));
+  }
+  SECTION("a missed refresh") {
+    // Refreshes every 7.8 us for 70 ms: fine. Then one 64 ms gap: caught.
+    Seq s; s.init();
+    for (int i = 0; i < 9000; ++i) { s.refresh(); s.nop(779); }
+    CHECK(s.m.faults().empty());
+    s.nop(6400000);
+    CHECK(s.only(SdramFault::kMissedRefresh));
+  }
+  SECTION("refreshes at 8.5 us: each row misses its 64 ms") {
+    Seq s; s.init();
+    for (int i = 0; i < 8300; ++i) { s.refresh(); s.nop(849); }
+    CHECK(s.only(SdramFault::kMissedRefresh));
+  }
+}
+
+namespace {
+
+// ---- 2. the controller against the model ----
+struct TrafficStats {
+  uint64_t cycles = 0, bytes = 0, words_checked = 0, mismatches = 0, requests = 0;
+  uint64_t refreshes = 0, activates = 0;
+  std::string first_fault;
+  size_t faults = 0;
+  bool trcd = false, trp = false;
+};
+
+// Burst address -> (bank, row, column of its first word).
+inline void split(uint32_t b, int& bank, int& row, int& col) {
+  row = int(b >> 8);
+  bank = int((b >> 6) & 3);
+  col = int(b & 63) * 8;
+}
+
+template <class M>
+TrafficStats run_traffic(const SdramTiming& t, uint64_t cycles, uint32_t seed, bool sequential,
+                         bool check = true) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  auto m = std::make_unique<M>(ctx.get());
+  SdramModel chip(t, seed);
+  std::mt19937 rng(seed);
+  constexpr uint32_t kBursts = 1u << 21;
+  // The plain memory, starting from the chip's power-up contents (read through its back door).
+  std::vector<uint16_t> plain(size_t(kBursts) * 8);
+  for (uint32_t b = 0; b < kBursts; ++b) {
+    int bank, row, col;
+    split(b, bank, row, col);
+    for (int i = 0; i < 8; ++i) plain[size_t(b) * 8 + size_t(i)] = chip.at(bank, row, col + i);
+  }
+
+  m->clk_i = 0;
+  m->rst_ni = 0;
+  m->req_valid_i = 0;
+  m->eval();
+  m->clk_i = 1;
+  m->eval();
+  m->rst_ni = 1;
+
+  std::deque<std::pair<uint16_t, uint8_t>> wq;  // write words still to be taken
+  std::deque<uint16_t> rq;                      // read words still due
+  bool req_pending = false;
+  uint32_t seq_addr = 0;
+  TrafficStats st;
+  uint64_t start = 0;
+  bool started = false;
+  for (uint64_t c = 0; c < cycles || (!rq.empty() && c < cycles + 2000); ++c) {
+    // Next request: made when the controller is free.
+    if (!req_pending && m->req_ready_o && rq.empty() && wq.empty() && c < cycles) {
+      const bool write = sequential ? false : (rng() % 100) < 40;
+      uint32_t len = sequential ? 32 : 1 + ((rng() % 4 == 0) ? 31 : rng() % 8);
+      uint32_t addr;
+      if (sequential) { addr = seq_addr; seq_addr = (seq_addr + len) % kBursts; }
+      else if (rng() % 2) addr = rng() % kBursts;                    // anywhere
+      else addr = ((rng() % 4) << 8) | ((rng() % 4) << 6) | (rng() % 64);  // hot rows
+      m->req_write_i = write;
+      m->req_addr_i = addr;
+      m->req_len_i = len - 1;
+      for (uint32_t k = 0; k < len; ++k) {
+        const uint32_t b = (addr + k) % kBursts;
+        for (int i = 0; i < 8; ++i) {
+          uint16_t& w = plain[size_t(b) * 8 + size_t(i)];
+          if (write) {
+            const uint16_t v = uint16_t(rng());
+            const uint8_t mask = (rng() % 8 == 0) ? uint8_t(rng() % 4) : 3;
+            wq.push_back({v, mask});
+            if (mask & 1) w = uint16_t((w & 0xFF00) | (v & 0x00FF));
+            if (mask & 2) w = uint16_t((w & 0x00FF) | (v & 0xFF00));
+          } else {
+            rq.push_back(w);
+          }
+        }
+      }
+      req_pending = true;
+      ++st.requests;
+      st.bytes += uint64_t(len) * 16;
+    }
+    m->req_valid_i = req_pending;
+    m->wdata_i = wq.empty() ? 0 : wq.front().first;
+    m->wmask_i = wq.empty() ? 0 : wq.front().second;
+    m->sdram_dq_i = chip.dq_for_edge(chip.edge());
+    m->clk_i = 0;
+    m->eval();
+
+    SdramPins p;
+    p.cs_n = m->sdram_cs_n_o;
+    p.ras_n = m->sdram_ras_n_o;
+    p.cas_n = m->sdram_cas_n_o;
+    p.we_n = m->sdram_we_n_o;
+    p.ba = m->sdram_ba_o;
+    p.a = m->sdram_a_o;
+    p.dqm = m->sdram_dqm_o;
+    p.dq = m->sdram_dq_o;
+    p.dq_oe = m->sdram_dq_oe_o;
+    REQUIRE(m->sdram_cke_o == 1);
+    chip.tick(p);
+
+    if (m->init_done_o && !started) { started = true; start = c; }
+    if (req_pending && m->req_ready_o) req_pending = false;  // taken at this edge
+    if (m->wdata_ready_o) {
+      REQUIRE(!wq.empty());
+      wq.pop_front();
+    }
+    if (m->rdata_valid_o) {
+      REQUIRE(!rq.empty());
+      ++st.words_checked;
+      if (check && m->rdata_o != rq.front()) ++st.mismatches;
+      rq.pop_front();
+    }
+    m->clk_i = 1;
+    m->eval();
+    st.cycles = c + 1 - start;
+  }
+  CHECK(rq.empty());
+  CHECK(wq.empty());
+  st.faults = chip.faults().size();
+  st.first_fault = chip.first_fault();
+  st.trcd = chip.has(SdramFault::kTrcd);
+  st.trp = chip.has(SdramFault::kTrp);
+  st.refreshes = chip.refreshes();
+  st.activates = chip.activates();
+  return st;
+}
+
+}  // namespace
+
+TEST_CASE("sdram_ctrl: random traffic for 70 ms at 100 MHz, CAS latency 2: no fault, no error", "[rtl]") {
+  SdramTiming t;
+  t.tck_ps = 10000;
+  const TrafficStats st = run_traffic<Vsdram_ctrl_cl2>(t, 7000000, 3, false);
+  INFO(st.first_fault);
+  CHECK(st.faults == 0);
+  CHECK(st.mismatches == 0);
+  CHECK(st.words_checked > 1000000);
+  // 64 ms / 7.8 us refreshes at least.
+  CHECK(st.refreshes >= 8192 + 8);
+  std::printf("sdram_ctrl 100 MHz CL2 random: %llu requests, %llu words checked, %.3f bytes/cycle "
+              "(%.0f MB/s), %llu refreshes, %llu activates in %llu cycles\n",
+              (unsigned long long)st.requests, (unsigned long long)st.words_checked,
+              double(st.bytes) / double(st.cycles), double(st.bytes) / double(st.cycles) * 100.0,
+              (unsigned long long)st.refreshes, (unsigned long long)st.activates,
+              (unsigned long long)st.cycles);
+  const TrafficStats sq = run_traffic<Vsdram_ctrl_cl2>(t, 1000000, 4, true);
+  INFO(sq.first_fault);
+  CHECK(sq.faults == 0);
+  CHECK(sq.mismatches == 0);
+  std::printf("sdram_ctrl 100 MHz CL2 sequential 512-byte lines: %.3f bytes/cycle (%.0f MB/s)\n",
+              double(sq.bytes) / double(sq.cycles), double(sq.bytes) / double(sq.cycles) * 100.0);
+  CHECK(double(sq.bytes) / double(sq.cycles) > 1.7);
+}
+
+TEST_CASE("sdram_ctrl: random traffic at 133 MHz, CAS latency 3: no fault, no error", "[rtl]") {
+  SdramTiming t;
+  t.tck_ps = 7500;
+  const TrafficStats st = run_traffic<Vsdram_ctrl_cl3>(t, 1500000, 5, false);
+  INFO(st.first_fault);
+  CHECK(st.faults == 0);
+  CHECK(st.mismatches == 0);
+  CHECK(st.words_checked > 100000);
+  std::printf("sdram_ctrl 133 MHz CL3 random: %.3f bytes/cycle (%.0f MB/s)\n",
+              double(st.bytes) / double(st.cycles), double(st.bytes) / double(st.cycles) * 133.3);
+}
+
+TEST_CASE("sdram_ctrl: a controller built with short tRCD and tRP is caught by the model", "[rtl]") {
+  SdramTiming t;
+  t.tck_ps = 10000;
+  const TrafficStats st = run_traffic<Vsdram_ctrl_bad>(t, 100000, 6, false, false);
+  INFO(st.first_fault);
+  CHECK(st.trcd);
+  CHECK(st.trp);
+}
