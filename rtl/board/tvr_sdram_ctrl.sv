@@ -102,6 +102,12 @@ module tvr_sdram_ctrl #(
   function automatic logic ge(input logic [SinceW-1:0] v, input int unsigned c);
     ge = 32'(v) >= c;
   endfunction
+  // Whether "cycles since" meets c in the next cycle: the compare runs beside the decision
+  // (on the counter) and only the restart picks, so the flags below are registered.
+  function automatic logic ok_next(input logic restart, input logic [SinceW-1:0] v,
+                                   input int unsigned c);
+    ok_next = restart ? (c <= 1) : ge(sat_inc(v), c);
+  endfunction
 
   state_e            state_q;
   logic [PuW-1:0]    pu_cnt_q;
@@ -113,6 +119,10 @@ module tvr_sdram_ctrl #(
   logic [12:0]       open_row_q [4];
   logic [SinceW-1:0] since_act_q [4], since_pre_q [4], since_rd_q [4], since_wr_q [4];
   logic [SinceW-1:0] since_act_any_q, since_ref_q, since_col_q, since_rd_any_q, since_mode_q;
+  // Registered timing flags: bank b may be precharged (tRAS, burst done, tWR), read or written
+  // (tRCD), activated (tRP, tRC); and the global ones.
+  logic [3:0]        pre_ok_q, rcd_ok_q, act_ok_q;
+  logic              rrd_ok_q, rfc_ok_q, col_ok_q, rdwr_ok_q, mode_ok_q;
 
   // The request in progress.
   logic            cur_valid_q, cur_write_q;
@@ -122,6 +132,15 @@ module tvr_sdram_ctrl #(
   logic [12:0]     cur_row;
   assign cur_bank = cur_addr_q[7:6];
   assign cur_row  = cur_addr_q[20:8];
+  // The request's bank has its row open: registered, from the next address and bank state
+  // (the compare stays off the decision's path).
+  logic        row_hit_q;
+  logic [20:0] next_addr;
+  assign next_addr = cur_addr_q + 1'b1;
+  function automatic logic row_open(input logic [3:0] open, input logic [12:0] row_at_bank,
+                                    input logic [14:0] row_bank);   // burst address [20:6]
+    row_open = open[row_bank[1:0]] && row_at_bank == row_bank[14:2];
+  endfunction
 
   // Write beats after the WRITE command (1..7), read beats in flight (capture pipeline).
   logic [2:0]            wbeat_q;
@@ -140,20 +159,10 @@ module tvr_sdram_ctrl #(
   logic [1:0]  ba_d;
   logic [12:0] a_d;
   logic        issue_col, issue_act, issue_pre, issue_pre_all, issue_ref;
-  logic        can_pre [4];
   logic        all_idle, can_pre_all, can_ref;
-
-  always_comb begin
-    for (int b = 0; b < 4; b++)
-      can_pre[b] = ge(since_act_q[b], CRas) && ge(since_rd_q[b], CRdToPre) &&
-                   ge(since_wr_q[b], CWrToPre);
-    all_idle    = open_q == '0;
-    can_pre_all = (!open_q[0] || can_pre[0]) && (!open_q[1] || can_pre[1]) &&
-                  (!open_q[2] || can_pre[2]) && (!open_q[3] || can_pre[3]);
-    can_ref = all_idle && ge(since_ref_q, CRfc) && ge(since_mode_q, CMrd);
-    for (int b = 0; b < 4; b++)
-      can_ref = can_ref && ge(since_pre_q[b], CRp) && ge(since_act_q[b], CRc);
-  end
+  assign all_idle    = open_q == '0;
+  assign can_pre_all = (~open_q | pre_ok_q) == 4'hF;
+  assign can_ref     = all_idle && rfc_ok_q && mode_ok_q && act_ok_q == 4'hF;
 
   always_comb begin
     cmd_d = CmdNop;
@@ -182,7 +191,7 @@ module tvr_sdram_ctrl #(
       StRun: begin
         if (owed_q != '0) begin
           if (!all_idle) begin
-            if (can_pre_all && ge(since_col_q, CColGap)) begin
+            if (can_pre_all && col_ok_q) begin
               cmd_d = CmdPrecharge;
               a_d = 13'h0400;
               issue_pre_all = 1'b1;
@@ -192,24 +201,21 @@ module tvr_sdram_ctrl #(
             issue_ref = 1'b1;
           end
         end else if (cur_valid_q) begin
-          if (open_q[cur_bank] && open_row_q[cur_bank] == cur_row) begin
-            if (ge(since_act_q[cur_bank], CRcd) && ge(since_col_q, CColGap) &&
-                (!cur_write_q || ge(since_rd_any_q, CRdToWr))) begin
+          if (row_hit_q) begin
+            if (rcd_ok_q[cur_bank] && col_ok_q && (!cur_write_q || rdwr_ok_q)) begin
               cmd_d = cur_write_q ? CmdWrite : CmdRead;
               ba_d = cur_bank;
               a_d = {4'b0000, cur_addr_q[5:0], 3'b000};   // A10 = 0: no auto precharge
               issue_col = 1'b1;
             end
           end else if (open_q[cur_bank]) begin
-            if (can_pre[cur_bank] && ge(since_col_q, CColGap)) begin
+            if (pre_ok_q[cur_bank] && col_ok_q) begin
               cmd_d = CmdPrecharge;
               ba_d = cur_bank;
               a_d = 13'h0000;
               issue_pre = 1'b1;
             end
-          end else if (ge(since_pre_q[cur_bank], CRp) && ge(since_act_q[cur_bank], CRc) &&
-                       ge(since_act_any_q, CRrd) && ge(since_ref_q, CRfc) &&
-                       ge(since_mode_q, CMrd)) begin
+          end else if (act_ok_q[cur_bank] && rrd_ok_q && rfc_ok_q && mode_ok_q) begin
             cmd_d = CmdActive;
             ba_d = cur_bank;
             a_d = cur_row;
@@ -219,6 +225,17 @@ module tvr_sdram_ctrl #(
       end
       default: ;
     endcase
+  end
+
+  // The commands of this cycle per bank (restarting that bank's counters).
+  logic [3:0] act_b, pre_b, rd_b, wr_b;
+  always_comb begin
+    for (int b = 0; b < 4; b++) begin
+      act_b[b] = issue_act && cur_bank == 2'(b);
+      pre_b[b] = issue_pre_all || (issue_pre && cur_bank == 2'(b));
+      rd_b[b]  = issue_col && !cur_write_q && cur_bank == 2'(b);
+      wr_b[b]  = issue_col && cur_write_q && cur_bank == 2'(b);
+    end
   end
 
   logic refi_tick;
@@ -242,6 +259,10 @@ module tvr_sdram_ctrl #(
       since_col_q <= '1;
       since_rd_any_q <= '1;
       since_mode_q <= '1;
+      pre_ok_q <= '1;
+      rcd_ok_q <= '1;
+      act_ok_q <= '1;
+      {rrd_ok_q, rfc_ok_q, col_ok_q, rdwr_ok_q, mode_ok_q} <= '1;
       for (int b = 0; b < 4; b++) begin
         since_act_q[b] <= '1;
         since_pre_q[b] <= '1;
@@ -249,6 +270,7 @@ module tvr_sdram_ctrl #(
         since_wr_q[b] <= '1;
       end
       cur_valid_q <= 1'b0;
+      row_hit_q <= 1'b0;
       wbeat_q <= '0;
       rbeat_q <= '0;
       rpipe_q <= '0;
@@ -283,19 +305,35 @@ module tvr_sdram_ctrl #(
       since_rd_any_q  <= (issue_col && !cur_write_q) ? SinceW'(1) : sat_inc(since_rd_any_q);
       since_mode_q    <= (cmd_d == CmdMode) ? SinceW'(1) : sat_inc(since_mode_q);
       for (int b = 0; b < 4; b++) begin
-        since_act_q[b] <= (issue_act && cur_bank == 2'(b)) ? SinceW'(1) : sat_inc(since_act_q[b]);
-        since_pre_q[b] <= (issue_pre_all || (issue_pre && cur_bank == 2'(b))) ? SinceW'(1)
-                                                                          : sat_inc(since_pre_q[b]);
-        since_rd_q[b]  <= (issue_col && !cur_write_q && cur_bank == 2'(b)) ? SinceW'(1)
-                                                                          : sat_inc(since_rd_q[b]);
-        since_wr_q[b]  <= (issue_col && cur_write_q && cur_bank == 2'(b)) ? SinceW'(1)
-                                                                          : sat_inc(since_wr_q[b]);
+        since_act_q[b] <= act_b[b] ? SinceW'(1) : sat_inc(since_act_q[b]);
+        since_pre_q[b] <= pre_b[b] ? SinceW'(1) : sat_inc(since_pre_q[b]);
+        since_rd_q[b]  <= rd_b[b]  ? SinceW'(1) : sat_inc(since_rd_q[b]);
+        since_wr_q[b]  <= wr_b[b]  ? SinceW'(1) : sat_inc(since_wr_q[b]);
+        pre_ok_q[b] <= ok_next(act_b[b], since_act_q[b], CRas) &&
+                       ok_next(rd_b[b], since_rd_q[b], CRdToPre) &&
+                       ok_next(wr_b[b], since_wr_q[b], CWrToPre);
+        rcd_ok_q[b] <= ok_next(act_b[b], since_act_q[b], CRcd);
+        act_ok_q[b] <= ok_next(pre_b[b], since_pre_q[b], CRp) &&
+                       ok_next(act_b[b], since_act_q[b], CRc);
       end
+      rrd_ok_q  <= ok_next(issue_act, since_act_any_q, CRrd);
+      rfc_ok_q  <= ok_next(issue_ref, since_ref_q, CRfc);
+      col_ok_q  <= ok_next(issue_col, since_col_q, CColGap);
+      rdwr_ok_q <= ok_next(issue_col && !cur_write_q, since_rd_any_q, CRdToWr);
+      mode_ok_q <= ok_next(cmd_d == CmdMode, since_mode_q, CMrd);
 
       // bank state
       if (issue_pre_all) open_q <= '0;
       if (issue_pre) open_q[cur_bank] <= 1'b0;
       if (issue_act) open_q[cur_bank] <= 1'b1;
+
+      // the row hit of the request's next burst
+      if (issue_pre_all || issue_pre) row_hit_q <= 1'b0;
+      else if (req_valid_i && req_ready_o)
+        row_hit_q <= row_open(open_q, open_row_q[req_addr_i[7:6]], req_addr_i[20:6]);
+      else if (issue_col && cur_addr_q[5:0] == '1)   // on into the next bank (and row)
+        row_hit_q <= row_open(open_q, open_row_q[next_addr[7:6]], next_addr[20:6]);
+      else if (issue_act) row_hit_q <= 1'b1;
 
       // the request
       if (req_valid_i && req_ready_o) begin
@@ -304,7 +342,7 @@ module tvr_sdram_ctrl #(
         cur_addr_q  <= req_addr_i;
         cur_left_q  <= req_len_i;
       end else if (issue_col) begin
-        cur_addr_q <= cur_addr_q + 1'b1;
+        cur_addr_q <= next_addr;
         cur_left_q <= cur_left_q - 1'b1;
         if (cur_left_q == '0) cur_valid_q <= 1'b0;
       end
@@ -329,12 +367,8 @@ module tvr_sdram_ctrl #(
     if (issue_act) open_row_q[cur_bank] <= cur_row;
     ba_q <= ba_d;
     a_q  <= a_d;
-    if (wdata_ready_o) begin
-      dq_q  <= wdata_i;
-      dqm_q <= ~wmask_i;
-    end else begin
-      dqm_q <= 2'b00;
-    end
+    dq_q  <= wdata_i;                             // driven only while oe_q (write beats)
+    dqm_q <= wdata_ready_o ? ~wmask_i : 2'b00;
     rdata_q <= sdram_dq_i;
   end
 
