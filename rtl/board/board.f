@@ -12,3 +12,4 @@ tvr_video_timing.sv
 tvr_tmds_serializer.sv
 tvr_dvi_out.sv
 tvr_sdram_ctrl.sv
+tvr_brick_cache.sv

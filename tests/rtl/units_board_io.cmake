@@ -1,12 +1,12 @@
 # Benches of the board's I/O blocks (rtl/board/): TMDS / DVI out and the SDRAM controller
-# with its data-sheet model (tb/tmds.h, tb/sdram_model.h). None needs the core.
+# with its data-sheet model (tb/tmds.h, tb/sdram_model.h), the brick cache. None needs the core.
 # Included by tests/rtl/units_board.cmake. Executable: tvr_board_io_tests (ctest prefix "rtl/").
 set(_io_root ${CMAKE_CURRENT_LIST_DIR}/../..)
 set(_io_rtl ${_io_root}/rtl/board)
 
 add_executable(tvr_board_io_tests ${_io_root}/tests/main.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_tmds.cpp ${CMAKE_CURRENT_LIST_DIR}/test_dvi_out.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_sdram.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_sdram.cpp ${CMAKE_CURRENT_LIST_DIR}/test_brick_cache.cpp)
 target_include_directories(tvr_board_io_tests PRIVATE ${_io_root}/tb ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(tvr_board_io_tests PRIVATE Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_board_io_tests PRIVATE TVR_SOURCE_DIR="${_io_root}")
@@ -33,6 +33,13 @@ foreach(cfg "cl2;10000;2;21000;21000" "cl3;7500;3;21000;21000" "bad;10000;2;1000
     SOURCES ${_io_rtl}/tvr_sdram_ctrl.sv
     VERILATOR_ARGS -Wall -GClkPeriodPs=${clk} -GCasLatency=${cl} -GTrcdPs=${trcd} -GTrpPs=${trp}
     OPT_FAST -O2)
+endforeach()
+
+# The brick cache for P = 2, 4, 8: 16 lines, 512 bricks.
+foreach(_p 2 4 8)
+  verilate(tvr_board_io_tests PREFIX Vbrick_cache_p${_p} TOP_MODULE tvr_brick_cache
+    SOURCES ${_io_rtl}/tvr_brick_cache.sv
+    VERILATOR_ARGS -Wall -GLanes=${_p} -GIndexW=4 -GBrickW=9 OPT_FAST -O2)
 endforeach()
 
 catch_discover_tests(tvr_board_io_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 300 LABELS rtl)
