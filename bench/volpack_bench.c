@@ -11,7 +11,8 @@
  *
  *   volpack_bench VOLUME NX NY NZ [--size N] [--azimuth DEG] [--elevation DEG] [--frames N]
  *                 [--out-prefix PATH]   (writes PATH-octree.pgm and PATH-classified.pgm)
- * Output: one line per path, "volpack <path> ms <best> <median> prep_ms <ms>". Exit 1 on a
+ * Output: one line per path, "volpack <path> ms <best> <median> prep_ms <ms> cpu_ms <best> <median>"
+ * (cpu: the process's CPU time per frame, which other programs on the machine do not count in). Exit 1 on a
  * file or VolPack error, 2 on a bad command line. */
 #include <math.h>
 #include <stddef.h>
@@ -40,6 +41,12 @@ static void check(vpContext* vpc, vpResult r, const char* what) {
     fprintf(stderr, "volpack_bench: %s: %s\n", what, vpGetErrorString(vpGetError(vpc)));
     exit(1);
   }
+}
+
+static double cpu_ms(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 static int cmp_double(const void* a, const void* b) {
@@ -115,16 +122,23 @@ static void setup_render(vpContext* vpc, float* shade_table, size_t shade_size, 
 /* Renders `frames` frames after one warm-up; prints the best and the median. */
 static void time_frames(vpContext* vpc, int classified, int frames, const char* name, double prep_ms) {
   double* ms = malloc(sizeof(double) * (size_t)frames);
-  if (!ms) exit(1);
+  double* cpu = malloc(sizeof(double) * (size_t)frames);
+  if (!ms || !cpu) exit(1);
   for (int f = -1; f < frames; ++f) {
-    const double t0 = now_ms();
+    const double t0 = now_ms(), c0 = cpu_ms();
     check(vpc, vpShadeTable(vpc), "vpShadeTable");
     check(vpc, classified ? vpRenderClassifiedVolume(vpc) : vpRenderRawVolume(vpc), "render");
-    if (f >= 0) ms[f] = now_ms() - t0;
+    if (f >= 0) {
+      ms[f] = now_ms() - t0;
+      cpu[f] = cpu_ms() - c0;
+    }
   }
   qsort(ms, (size_t)frames, sizeof(double), cmp_double);
-  printf("volpack %-10s ms %.2f %.2f prep_ms %.1f\n", name, ms[0], ms[frames / 2], prep_ms);
+  qsort(cpu, (size_t)frames, sizeof(double), cmp_double);
+  printf("volpack %-10s ms %.2f %.2f prep_ms %.1f cpu_ms %.2f %.2f\n", name, ms[0], ms[frames / 2], prep_ms, cpu[0],
+         cpu[frames / 2]);
   free(ms);
+  free(cpu);
 }
 
 int main(int argc, char** argv) {

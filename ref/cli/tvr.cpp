@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
 #include <memory>
@@ -103,7 +104,16 @@ void write_outputs(const tvr::CliOptions& o, const tvr::FrameConfig& cfg, const 
   }
 }
 
-void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const tvr::Volume& vol, double prepare_ms) {
+// CPU time of the process (every thread), ms: on a shared machine the frame's wall time also
+// counts the time other programs had the cores.
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const tvr::Volume& vol, double prepare_ms,
+                 double frame_cpu_ms) {
   const tvr::FrameStats& s = res.stats;
   std::printf("volume         %dx%dx%d, spacing %g,%g,%g%s%s\n", vol.nx(), vol.ny(), vol.nz(), vol.spacing[0],
               vol.spacing[1], vol.spacing[2], vol.axis_map ? ", " : "",
@@ -117,7 +127,7 @@ void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const
     std::printf("bricks leaped  %llu (%llu steps)\n", (unsigned long long)s.leaps, (unsigned long long)s.leap_steps);
     std::printf("voxels visited %llu of %zu\n", (unsigned long long)s.voxels_visited, vol.size());
   }
-  std::printf("time           %.2f ms\n", s.ms);
+  std::printf("time           %.2f ms (cpu %.2f ms)\n", s.ms, frame_cpu_ms);
   if (prepare_ms > 0) std::printf("prepare        %.2f ms (in the time above: brick map, volume layout)\n", prepare_ms);
 }
 
@@ -154,13 +164,15 @@ int run(int argc, char** argv) {
     tvr::CliOptions on = o;
     on.view = frame_view(o, t.azimuth_step, n);
     const tvr::FrameConfig cfg = tvr::make_config(on, vol);
+    const double cpu0 = cpu_ms();
     const tvr::FrameResult res = fast ? fast->render(cfg) : tvr::render_frame(cfg, vol, o.threads);
+    const double frame_cpu_ms = cpu_ms() - cpu0;
     const double prepare_ms = fast ? fast->prepare_ms() - prepared_ms : 0;
     prepared_ms += prepare_ms;
     write_outputs(o, cfg, res, n);
     if (o.stats) {
       if (t.frames > 1) std::printf("frame          %d of %d, azimuth step %g\n", n, t.frames, t.azimuth_step * n);
-      print_stats(cfg, res, vol, prepare_ms);
+      print_stats(cfg, res, vol, prepare_ms, frame_cpu_ms);
       if (t.psnr && cfg.op == tvr::Op::Render)
         std::printf("psnr vs ideal  %.2f dB\n", tvr::psnr(res.image, tvr::ideal_render(vol, on.view, o.render)));
       std::fflush(stdout);
