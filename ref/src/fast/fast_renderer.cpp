@@ -50,6 +50,7 @@ struct Frame {
   std::vector<ptrdiff_t> offset;    // tpl_a[s] + Na * (tpl_b[s] + Nb * k(s))
   CrossTable cross_a, cross_b;
   uint32_t nba, nbb;                // bricks along a, b (and k)
+  bool narrow;                      // P <= B: a bundle spans at most two bricks along a
   std::vector<uint8_t> bmin, bmax;  // brick min/max in (a, b, k) brick order
   std::vector<uint8_t> bempty;      // firsthit, average, composite: the brick is empty
   struct Q8 {
@@ -64,6 +65,7 @@ struct Frame {
     nk = int32_t(cfg.dims[ax.k]);
     lanes = cfg.lanes;
     lb = bricks.lb;
+    narrow = lanes <= (1u << lb);
     const TemplateGen tpl(cfg);
     tpl_a.assign(tpl.tpl_a().begin(), tpl.tpl_a().end());
     tpl_b.assign(tpl.tpl_b().begin(), tpl.tpl_b().end());
@@ -136,11 +138,13 @@ struct Lane {
 constexpr uint32_t kMaxLanes = 8;
 
 // Compositor::sample for mode M (SV: firsthit with the sub-voxel hit); not_done counts the
-// lanes still running.
+// lanes still running. A lane that is done changes nothing. MIP, MinIP and composite decide
+// without branches on the voxel (a branch that goes either way at random costs more than the
+// work it skips).
 template <Mode M, bool SV>
 inline void sample(const Frame& f, Lane& l, uint32_t v, uint32_t s, uint32_t& not_done) {
-  if (l.done) return;
   if constexpr (M == Mode::FirstHit) {
+    if (l.done) return;
     if (v >= f.cfg.threshold) {
       l.value = v;
       l.hit_s = int32_t(s);
@@ -156,61 +160,70 @@ inline void sample(const Frame& f, Lane& l, uint32_t v, uint32_t s, uint32_t& no
       l.prev_v = v;
     }
   } else if constexpr (M == Mode::Average) {
+    if (l.done) return;
     l.sum += v;
     l.count += 1;
   } else if constexpr (M == Mode::Mip) {
-    if (v > l.max) {
-      l.max = v;
-      l.hit_s = int32_t(s);
-    }
+    // The lanes past the base plane's edge sample too, unseen: empty() counts them as the
+    // model's lanes that never sample (max 0).
+    const int32_t more = -int32_t(v > l.max);  // all ones or zero
+    l.hit_s ^= (l.hit_s ^ int32_t(s)) & more;
+    l.max = std::max(l.max, v);
   } else if constexpr (M == Mode::MinIp) {
+    // As MIP: the lanes past the edge count as never sampled (min 255) in empty().
     l.seen = true;
-    if (v < l.min) {
-      l.min = v;
-      l.hit_s = int32_t(s);
-    }
+    const int32_t less = -int32_t(v < l.min);
+    l.hit_s ^= (l.hit_s ^ int32_t(s)) & less;
+    l.min = std::min(l.min, v);
   } else {
+    // Alpha 0 (or a lane that is done) gives w = 0 and adds nothing, as in the model.
     const Frame::Q8 q = f.q8[v];
-    if (q.a != 0) {  // alpha 0 adds nothing
-      if (l.hit_s == kNoHit) l.hit_s = int32_t(s);
-      const uint32_t w = ((65536u - l.acc_a) * q.a) >> 8;
-      l.acc_r += (w * q.r) >> 8;
-      l.acc_g += (w * q.g) >> 8;
-      l.acc_b += (w * q.b) >> 8;
-      l.acc_a += w;
-    }
-    if (l.acc_a >= f.cfg.opacity_limit) {
+    const uint32_t qa = l.done ? 0u : q.a;
+    const int32_t first = -int32_t((l.hit_s == kNoHit) & (qa != 0));
+    l.hit_s = (l.hit_s & ~first) | (int32_t(s) & first);
+    const uint32_t w = ((65536u - l.acc_a) * qa) >> 8;
+    l.acc_r += (w * q.r) >> 8;
+    l.acc_g += (w * q.g) >> 8;
+    l.acc_b += (w * q.b) >> 8;
+    l.acc_a += w;
+    if (!l.done && l.acc_a >= f.cfg.opacity_limit) {
       l.done = true;
       --not_done;
     }
   }
 }
 
-template <Mode M>
-inline void leap(Lane* lanes, uint32_t p, uint32_t n) {
-  for (uint32_t l = 0; l < p; ++l) {
-    if (lanes[l].done) continue;
-    if constexpr (M == Mode::Average) lanes[l].count += n;
+template <Mode M, uint32_t P>
+inline void leap(Lane* lanes, uint32_t n) {
+  for (uint32_t l = 0; l < P; ++l) {
+    if constexpr (M == Mode::Average) lanes[l].count += lanes[l].done ? 0 : n;
     if constexpr (M == Mode::MinIp) lanes[l].seen = true;
   }
 }
 
-// LeapTraverser::empty for the (at most two) bricks of a bundle at (a_lo, b, k).
-template <Mode M>
-inline bool empty(const Frame& f, const Lane* lanes, int32_t a_lo, int32_t b, uint32_t k) {
-  const uint32_t ba_lo = uint32_t(a_lo) >> f.lb, ba_hi = uint32_t(a_lo + int32_t(f.lanes) - 1) >> f.lb;
+// LeapTraverser::empty for the bricks of a bundle at (a_lo, b, k): P lanes span at most two
+// bricks along a when P <= B (f.narrow), looked up without a loop. full: every lane is on the
+// base plane (else, for MIP and MinIP, the lanes past its edge hold the start values 0 and 255).
+template <Mode M, uint32_t P>
+inline bool empty(const Frame& f, const Lane* lanes, bool full, int32_t a_lo, int32_t b, uint32_t k) {
+  const uint32_t ba_lo = uint32_t(a_lo) >> f.lb, ba_hi = uint32_t(a_lo + int32_t(P) - 1) >> f.lb;
   const size_t row = size_t(f.nba) * ((uint32_t(b) >> f.lb) + size_t(f.nbb) * (k >> f.lb));
   if constexpr (M == Mode::Mip) {
     uint32_t lowest = 255;
-    for (uint32_t l = 0; l < f.lanes; ++l) lowest = std::min(lowest, lanes[l].max);
+    for (uint32_t l = 0; l < P; ++l) lowest = std::min(lowest, lanes[l].max);
+    if (!full) lowest = 0;
+    if (f.narrow) return std::max(f.bmax[row + ba_lo], f.bmax[row + ba_hi]) <= lowest;
     for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
       if (f.bmax[row + ba] > lowest) return false;
   } else if constexpr (M == Mode::MinIp) {
     uint32_t highest = 0;
-    for (uint32_t l = 0; l < f.lanes; ++l) highest = std::max(highest, lanes[l].min);
+    for (uint32_t l = 0; l < P; ++l) highest = std::max(highest, lanes[l].min);
+    if (!full) highest = 255;
+    if (f.narrow) return std::min(f.bmin[row + ba_lo], f.bmin[row + ba_hi]) >= highest;
     for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
       if (f.bmin[row + ba] < highest) return false;
   } else {
+    if (f.narrow) return (f.bempty[row + ba_lo] & f.bempty[row + ba_hi]) != 0;
     for (uint32_t ba = ba_lo; ba <= ba_hi; ++ba)
       if (!f.bempty[row + ba]) return false;
   }
@@ -271,24 +284,28 @@ BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
   return p;
 }
 
-// Base-plane rows r0 .. r1-1: every bundle walked as LeapTraverser walks it (SV: sub-voxel
-// firsthit, whose first SAMPLE after a LEAP re-reads the leap's last step).
-template <Mode M, bool SV = false>
+// Consecutive bundles of a row sample the same cache lines (one per step, each a different
+// slice), and every row new ones: the walk would wait on memory at the first bundle of each
+// line. Asking at every sample for the line one ahead along a has it there in time.
+inline void prefetch_ahead(const uint8_t* v) { __builtin_prefetch(v + 64); }
+
+// Base-plane rows r0 .. r1-1 with P lanes: every bundle walked as LeapTraverser walks it (SV:
+// sub-voxel firsthit, whose first SAMPLE after a LEAP re-reads the leap's last step).
+template <Mode M, uint32_t P, bool SV = false>
 void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, FrameStats& st) {
   const FrameConfig& cfg = f.cfg;
-  const uint32_t p = f.lanes;
-  const uint32_t per_row = (cfg.bp_w + p - 1) / p;
+  const uint32_t per_row = (cfg.bp_w + P - 1) / P;
   const int32_t na = f.na, nb = f.nb;
-  Lane lanes[kMaxLanes];
+  Lane lanes[P];
   uint64_t samples = 0, leaps = 0, leap_steps = 0, early = 0;
   for (uint32_t r = r0; r < r1; ++r) {
     const int32_t j = cfg.j0 + int32_t(r);
     BpPixel* out = &bp.px[size_t(r) * bp.w];
     for (uint32_t n = 0; n < per_row; ++n) {
-      const uint32_t col = n * p;
-      const int32_t i_lo = cfg.i0 + int32_t(col), i_hi = i_lo + int32_t(p) - 1;
-      const uint32_t live = std::min(p, cfg.bp_w - col);
-      for (uint32_t l = 0; l < p; ++l) {
+      const uint32_t col = n * P;
+      const int32_t i_lo = cfg.i0 + int32_t(col), i_hi = i_lo + int32_t(P) - 1;
+      const uint32_t live = std::min(P, cfg.bp_w - col);
+      for (uint32_t l = 0; l < P; ++l) {
         lanes[l] = Lane{};
         lanes[l].done = l >= live;
       }
@@ -316,29 +333,32 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
       bool after_leap = false;
       const ptrdiff_t base = ptrdiff_t(i_lo) + ptrdiff_t(na) * j;
 
-      // Section 5: the walk.
+      // Section 5: the walk. A bundle with every lane inside the volume decides at each brick
+      // boundary: leap an empty brick, else sample up to the boundary (run_end) without
+      // deciding again; a bundle across the volume's a edge samples its inside lanes step by step.
       while (s < s_end) {
         if (not_done == 0) {
           ++early;
           break;
         }
-        if (s < run_end) {  // a non-empty brick run: every lane inside
+        if (s < run_end) {
           do {
             const uint8_t* v = f.vox + (base + f.offset[s]);
-            for (uint32_t l = 0; l < p; ++l) sample<M, SV>(f, lanes[l], v[l], s, not_done);
-            samples += p;
+            prefetch_ahead(v);
+            for (uint32_t l = 0; l < P; ++l) sample<M, SV>(f, lanes[l], v[l], s, not_done);
+            samples += P;
             ++s;
           } while (s < run_end && not_done != 0);
           continue;
         }
         const int32_t a_lo = i_lo + f.tpl_a[s];
-        if (cfg.leap && a_lo >= 0 && a_lo + int32_t(p) <= na) {
+        if (cfg.leap && a_lo >= 0 && a_lo + int32_t(P) <= na) {
           const int32_t b = j + f.tpl_b[s];
           const uint32_t s_next = std::min(boundary(f, s, i_lo, j, a_lo, b), s_end);
-          if (empty<M>(f, lanes, a_lo, b, f.k_of_s[s])) {
+          if (empty<M, P>(f, lanes, live == P, a_lo, b, f.k_of_s[s])) {
             ++leaps;
             leap_steps += s_next - s;
-            leap<M>(lanes, p, s_next - s);
+            leap<M, P>(lanes, s_next - s);
             s = s_next;
             after_leap = SV;
             continue;
@@ -348,17 +368,16 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
         if (SV && after_leap) {  // every lane was inside at the leap's last step
           after_leap = false;
           const uint8_t* v = f.vox + (base + f.offset[s - 1]);
-          for (uint32_t l = 0; l < p; ++l) sample<M, SV>(f, lanes[l], v[l], s - 1, not_done);
-          samples += p;
+          for (uint32_t l = 0; l < P; ++l) sample<M, SV>(f, lanes[l], v[l], s - 1, not_done);
+          samples += P;
           continue;
         }
+        if (run_end > s) continue;  // a brick run was found just now
         const ptrdiff_t at = base + f.offset[s];
-        for (uint32_t l = 0; l < p; ++l) {
-          const int32_t a = a_lo + int32_t(l);
-          if (a < 0 || a >= na) continue;
-          ++samples;
-          sample<M, SV>(f, lanes[l], f.vox[at + ptrdiff_t(l)], s, not_done);
-        }
+        prefetch_ahead(f.vox + at);
+        const uint32_t l0 = uint32_t(std::clamp(-a_lo, 0, int32_t(P))), l1 = uint32_t(std::clamp(na - a_lo, 0, int32_t(P)));
+        for (uint32_t l = l0; l < l1; ++l) sample<M, SV>(f, lanes[l], f.vox[at + ptrdiff_t(l)], s, not_done);
+        samples += l1 > l0 ? l1 - l0 : 0;
         ++s;
       }
       for (uint32_t l = 0; l < live; ++l) out[col + l] = pixel<M, SV>(f, lanes[l], i_lo + int32_t(l), j);
@@ -369,7 +388,36 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
   st.leaps += leaps;
   st.leap_steps += leap_steps;
   st.early_term += early;
-  st.voxels_visited += samples + uint64_t(p) * leap_steps;
+  st.voxels_visited += samples + uint64_t(P) * leap_steps;
+}
+
+// render_rows for the frame's mode and lane count.
+using RowsFn = void (*)(const Frame&, uint32_t, uint32_t, BasePlaneImage&, FrameStats&);
+
+template <Mode M, bool SV = false>
+RowsFn rows_for_lanes(uint32_t lanes) {
+  switch (lanes) {
+    case 1: return render_rows<M, 1, SV>;
+    case 2: return render_rows<M, 2, SV>;
+    case 3: return render_rows<M, 3, SV>;
+    case 4: return render_rows<M, 4, SV>;
+    case 5: return render_rows<M, 5, SV>;
+    case 6: return render_rows<M, 6, SV>;
+    case 7: return render_rows<M, 7, SV>;
+    default: return render_rows<M, 8, SV>;
+  }
+}
+
+RowsFn rows_for(const FrameConfig& cfg) {
+  switch (cfg.mode) {
+    case Mode::FirstHit:
+      return cfg.subvoxel ? rows_for_lanes<Mode::FirstHit, true>(cfg.lanes) : rows_for_lanes<Mode::FirstHit>(cfg.lanes);
+    case Mode::Average: return rows_for_lanes<Mode::Average>(cfg.lanes);
+    case Mode::Mip: return rows_for_lanes<Mode::Mip>(cfg.lanes);
+    case Mode::MinIp: return rows_for_lanes<Mode::MinIp>(cfg.lanes);
+    case Mode::Composite: break;
+  }
+  return rows_for_lanes<Mode::Composite>(cfg.lanes);
 }
 
 void check(const FrameConfig& cfg, const Volume& vol) {
@@ -389,22 +437,11 @@ BasePlaneImage base_plane(const Frame& f, ThreadPool& pool, FrameStats& stats) {
   bp.px.resize(size_t(bp.w) * bp.h);
   std::vector<Counters> part(size_t(pool.threads()));
   const size_t tasks = (cfg.bp_h + kRowsPerTask - 1) / kRowsPerTask;
-  auto rows = [&](auto fn) {
-    pool.run(tasks, [&](size_t t, int worker) {
-      const uint32_t r0 = uint32_t(t) * kRowsPerTask, r1 = std::min(cfg.bp_h, r0 + kRowsPerTask);
-      fn(f, r0, r1, bp, part[size_t(worker)].s);
-    });
-  };
-  switch (cfg.mode) {
-    case Mode::FirstHit:
-      if (cfg.subvoxel) rows(render_rows<Mode::FirstHit, true>);
-      else rows(render_rows<Mode::FirstHit>);
-      break;
-    case Mode::Average: rows(render_rows<Mode::Average>); break;
-    case Mode::Mip: rows(render_rows<Mode::Mip>); break;
-    case Mode::MinIp: rows(render_rows<Mode::MinIp>); break;
-    case Mode::Composite: rows(render_rows<Mode::Composite>); break;
-  }
+  const RowsFn rows = rows_for(cfg);
+  pool.run(tasks, [&](size_t t, int worker) {
+    const uint32_t r0 = uint32_t(t) * kRowsPerTask, r1 = std::min(cfg.bp_h, r0 + kRowsPerTask);
+    rows(f, r0, r1, bp, part[size_t(worker)].s);
+  });
   for (const Counters& c : part) {
     stats.samples += c.s.samples;
     stats.leaps += c.s.leaps;
