@@ -494,12 +494,14 @@ Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
   const int64_t w = bp.w, h = bp.h, pw = w + 2, ph = h + 2;
   std::vector<uint32_t> rgba(size_t(pw * ph), 0);
   std::vector<uint16_t> depth(size_t(pw * ph), kNoDepth);
-  for (int64_t r = 0; r < h; ++r)
+  pool.run(size_t(h), [&](size_t row, int) {
+    const int64_t r = int64_t(row);
     for (int64_t c = 0; c < w; ++c) {
       const BpPixel& p = bp.px[size_t(r * w + c)];
       rgba[size_t((r + 1) * pw + c + 1)] = p.rgba;
       depth[size_t((r + 1) * pw + c + 1)] = p.depth;
     }
+  });
   const int64_t m00 = cfg.warp_m[0], m01 = cfg.warp_m[1], m10 = cfg.warp_m[2], m11 = cfg.warp_m[3];
   pool.run(size_t(img.h), [&](size_t row, int) {
     const int64_t y = int64_t(row);
@@ -522,6 +524,10 @@ Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
       }
       const uint32_t* q = &rgba[size_t(r0 * pw + c0)];
       const uint32_t p0 = q[0], p1 = q[1], p2 = q[pw], p3 = q[pw + 1];
+      if ((p0 | p1 | p2 | p3) == 0) {  // background all round: 0 whatever the weights
+        out_rgba[x] = 0;
+        continue;
+      }
       const uint32_t fx = uint32_t(u >> 8) & 255, fy = uint32_t(v >> 8) & 255;
       const uint32_t w0 = (256 - fx) * (256 - fy), w1 = fx * (256 - fy), w2 = (256 - fx) * fy, w3 = fx * fy;
       uint32_t o = 0;

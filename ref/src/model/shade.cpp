@@ -96,15 +96,13 @@ Normal normalize_q14(const Normal& n, const std::array<uint32_t, kRsqrtLutSize>&
   int64_t m = 0;
   for (int64_t c : v) m = std::max(m, c < 0 ? -c : c);
   if (m == 0) return {0, 0, 0};
-  // Bring the largest magnitude into [2^11, 2^12) by one shift of all components.
-  if (m < (1 << 11)) {
-    int sh = 0;
-    while ((m << sh) < (1 << 11)) ++sh;
-    for (int64_t& c : v) c *= int64_t(1) << sh;
-  } else if (m >= (1 << 12)) {
-    int sh = 0;
-    while ((m >> sh) >= (1 << 12)) ++sh;
-    for (int64_t& c : v) c >>= sh;
+  // Bring the largest magnitude into [2^11, 2^12) by one shift of all components: with
+  // m in [2^t, 2^(t+1)), up by 11 - t or down by t - 11.
+  const int t = 63 - __builtin_clzll(uint64_t(m));
+  if (t < 11) {
+    for (int64_t& c : v) c *= int64_t(1) << (11 - t);
+  } else if (t > 11) {
+    for (int64_t& c : v) c >>= t - 11;
   }
   int64_t r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   // One more halving brings r = N.N into the table's range [2^22, 2^24).
