@@ -459,24 +459,58 @@ BasePlaneImage base_plane(const Frame& f, ThreadPool& pool, FrameStats& stats) {
 void shade(const FrameConfig& cfg, const Volume& vol, ThreadPool& pool, BasePlaneImage& bp) {
   if (!cfg.shade) return;
   constexpr int kHalo = 3;
-  const int bands = std::min(bp.h, pool.threads() * 4);
+  const int bands = pool.threads() == 1 ? 1 : std::min(bp.h, pool.threads() * 4);
   if (bands <= 1) {
     Shade(cfg).run(bp, vol);
     return;
   }
-  BasePlaneImage out = bp;
+  // Shading changes only rgba, which no band reads from its neighbours: each band's rows are
+  // written back into bp once every band has copied its rows and halo.
+  struct Band {
+    BasePlaneImage img;  // the band's rows with the halo
+    int own = 0;         // the first of its own rows in img
+  };
+  std::vector<Band> shaded(static_cast<size_t>(bands));
+  const auto rows = [&](size_t t) {
+    return std::pair<int, int>(int(int64_t(bp.h) * int64_t(t) / bands), int(int64_t(bp.h) * int64_t(t + 1) / bands));
+  };
   pool.run(size_t(bands), [&](size_t t, int) {
-    const int r0 = int(int64_t(bp.h) * int64_t(t) / bands), r1 = int(int64_t(bp.h) * int64_t(t + 1) / bands);
+    const auto [r0, r1] = rows(t);
     const int h0 = std::max(0, r0 - kHalo), h1 = std::min(bp.h, r1 + kHalo);
-    BasePlaneImage band;
+    BasePlaneImage& band = shaded[t].img;
     band.w = bp.w;
     band.h = h1 - h0;
     band.px.assign(bp.px.begin() + ptrdiff_t(h0) * bp.w, bp.px.begin() + ptrdiff_t(h1) * bp.w);
     Shade(cfg).run(band, vol);
-    std::copy(band.px.begin() + ptrdiff_t(r0 - h0) * bp.w, band.px.begin() + ptrdiff_t(r1 - h0) * bp.w,
-              out.px.begin() + ptrdiff_t(r0) * bp.w);
+    shaded[t].own = r0 - h0;
   });
-  bp = std::move(out);
+  pool.run(size_t(bands), [&](size_t t, int) {
+    const auto [r0, r1] = rows(t);
+    const Band& band = shaded[t];
+    for (size_t i = 0, n = size_t(r1 - r0) * size_t(bp.w); i < n; ++i)
+      bp.px[size_t(r0) * size_t(bp.w) + i].rgba = band.img.px[size_t(band.own) * size_t(bp.w) + i].rgba;
+  });
+}
+
+// The four bytes of an rgba word, each in a 16-bit slot.
+inline uint64_t spread16(uint32_t p) {
+  uint64_t x = p;
+  x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
+  return (x | (x << 8)) & 0x00FF00FF00FF00FFull;
+}
+
+// warp_image's bilinear tap, every channel (s = w0 p0 + w1 p1 + w2 p2 + w3 p3 with the weights
+// (256 - fx)(256 - fy), fx (256 - fy), (256 - fx) fy, fx fy; out (s + 2^15) >> 16), as
+// (256 - fy) top + fy bottom with top = (256 - fx) p0 + fx p1 (at most 65280: four channels in
+// 16-bit slots of one word), then channels 0 and 2, 1 and 3 in 32-bit slots: the same integers.
+inline uint32_t bilinear(uint32_t p0, uint32_t p1, uint32_t p2, uint32_t p3, uint64_t fx, uint64_t fy) {
+  constexpr uint64_t kLow16 = 0x0000FFFF0000FFFFull, kRound = 0x0000800000008000ull, kByte = 0x000000FF000000FFull;
+  const uint64_t top = (256 - fx) * spread16(p0) + fx * spread16(p1);
+  const uint64_t bottom = (256 - fx) * spread16(p2) + fx * spread16(p3);
+  const uint64_t even = (256 - fy) * (top & kLow16) + fy * (bottom & kLow16);
+  const uint64_t odd = (256 - fy) * ((top >> 16) & kLow16) + fy * ((bottom >> 16) & kLow16);
+  const uint64_t e = ((even + kRound) >> 16) & kByte, o = ((odd + kRound) >> 16) & kByte;
+  return uint32_t(e | (e >> 16) | (o << 8) | (o >> 8));
 }
 
 // warp_image with the map evaluated by increments along each row, rows on the pool. The
@@ -528,14 +562,8 @@ Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
         out_rgba[x] = 0;
         continue;
       }
-      const uint32_t fx = uint32_t(u >> 8) & 255, fy = uint32_t(v >> 8) & 255;
-      const uint32_t w0 = (256 - fx) * (256 - fy), w1 = fx * (256 - fy), w2 = (256 - fx) * fy, w3 = fx * fy;
-      uint32_t o = 0;
-      for (int ch = 0; ch < 32; ch += 8) {
-        const uint32_t s = w0 * ((p0 >> ch) & 255) + w1 * ((p1 >> ch) & 255) + w2 * ((p2 >> ch) & 255) + w3 * ((p3 >> ch) & 255);
-        o |= ((s + (1u << 15)) >> 16) << ch;
-      }
-      out_rgba[x] = o;
+      const uint64_t fx = uint64_t(u >> 8) & 255, fy = uint64_t(v >> 8) & 255;
+      out_rgba[x] = bilinear(p0, p1, p2, p3, fx, fy);
     }
   });
   return img;
