@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # make bench: the numbers behind the README's performance tables.
 #   1. software renderer: ms per 512x512 frame, 1 and 2 threads, every mode (tvr --stats over
-#      --frames), the fast path and the stage model; then tvr beside VolPack (bench/volpack_bench)
-#      on the composite + Phong frame of the same run, as a Markdown table;
+#      --frames), the fast path and the stage model; a whole tvr process's wall time (--help, a
+#      small render with and without --stats); then tvr beside VolPack (bench/volpack_bench),
+#      BENCH_REPS rounds (default 5) of both interleaved, as a Markdown table of medians;
 #   2. RTL: cycles per frame and samples per cycle from simulation (tvr-sim, tvr-sim-p1),
 #      engine and brain, P = 1 and 4, leaping on and off; simulation speed in cycles/s;
 #   3. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
@@ -42,16 +43,19 @@ mode_args() {  # name -> tvr flags
 
 # ms per frame of one tvr process rendering FRAMES views of one frame (azimuth step 0): the
 # best and the median over the frames after the first (the volume prepared); "first" is the
-# first frame's time, preparation included. Prints "best median first".
+# first frame's time, preparation included; "cpu" the median CPU time (every thread) of the
+# frames after the first. Prints "best median first cpu".
 FRAMES=${BENCH_FRAMES:-8}
 tvr_ms() {  # tvr render flags...
-  local times first rest
+  local times first rest cpu
   times=$("$tvr" render "$engine" "${view_engine[@]}" --viewport 512x512 --frames "$FRAMES" --azimuth-step 0 \
-            --out "$tmp/f-%03d.png" --stats "$@" | awk '$1 == "time" {print $2}')
-  first=$(head -n 1 <<<"$times")
-  rest=$(tail -n +2 <<<"$times" | sort -g)
-  awk -v first="$first" '{v[NR] = $1} END {printf "%s %s %s\n", v[1], v[int((NR + 1) / 2)], first}' <<<"$rest"
+            --out "$tmp/f-%03d.png" --stats "$@" | awk '$1 == "time" {gsub(/\)/, "", $5); print $2, $5}')
+  first=$(head -n 1 <<<"$times" | cut -d' ' -f1)
+  rest=$(tail -n +2 <<<"$times" | cut -d' ' -f1 | sort -g)
+  cpu=$(tail -n +2 <<<"$times" | cut -d' ' -f2 | median)
+  awk -v first="$first" -v cpu="$cpu" '{v[NR] = $1} END {printf "%s %s %s %s\n", v[1], v[int((NR + 1) / 2)], first, cpu}' <<<"$rest"
 }
+median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 
 echo "== software renderer (tvr), 512x512, engine CT, ms per frame (best of $((FRAMES - 1)) frames after the first) =="
 {
@@ -68,37 +72,73 @@ echo "== software renderer (tvr), 512x512, engine CT, ms per frame (best of $((F
 } | tee "$dir/software.txt"
 
 echo
+echo "== a whole tvr process, wall ms (median of 5) =="
+proc_ms() {  # tvr args...
+  for _ in 1 2 3 4 5; do
+    local t0 t1
+    t0=$(date +%s%N)
+    "$tvr" "$@" > /dev/null
+    t1=$(date +%s%N)
+    echo $(((t1 - t0) / 1000000))
+  done | median
+}
+{
+  echo "tvr --help                                             $(proc_ms --help)"
+  small=(render --phantom sphere:32 --viewport 64x64)
+  echo "tvr render --phantom sphere:32 --viewport 64x64 --out   $(proc_ms "${small[@]}" --out "$tmp/small.png")"
+  echo "  the same with --stats                                $(proc_ms "${small[@]}" --out "$tmp/small.png" --stats)"
+  echo "  --stats and no image file                            $(proc_ms "${small[@]}" --stats)"
+} | tee -a "$dir/software.txt"
+
+echo
 vp="$build/bench/volpack_bench"
+REPS=${BENCH_REPS:-5}
 echo "== tvr and VolPack in the same run: engine CT, azimuth 40, elevation 25, 512x512, ms per frame =="
 if [ -x "$vp" ]; then
   {
-    vp_log=$("$vp" "$engine" 256 256 110 --size 512 --azimuth 40 --elevation 25 --frames 10 --out-prefix "$tmp/vp")
-    vp_oct=$(awk '$2 == "octree" {printf "%s (%s)", $4, $5}' <<<"$vp_log")
-    vp_cls=$(awk '$2 == "classified" {printf "%s (%s)", $4, $5}' <<<"$vp_log")
-    echo "best (median) of the frames after the first; tvr: $FRAMES frames of one process (prepared volume"
-    echo "reused), the first frame with its preparation apart; VolPack: 10 frames after a warm-up, its"
+    # REPS rounds, each VolPack then tvr in every mode and thread count, so that a change in
+    # the machine's load falls on all of them; each cell the median of the rounds.
+    raw="$dir/volpack-raw.txt"
+    : > "$raw"
+    for rep in $(seq "$REPS"); do
+      vp_log=$("$vp" "$engine" 256 256 110 --size 512 --azimuth 40 --elevation 25 --frames 10 --out-prefix "$tmp/vp")
+      awk '{print "vp-" $2, $5, $10, $7}' <<<"$vp_log" >> "$raw"
+      for m in composite-phong firsthit-phong mip; do
+        case "$m" in
+          composite-phong) flags="--mode composite --tf ct-bone --shading phong" ;;
+          firsthit-phong) flags="--mode firsthit --threshold 80 --shading phong" ;;
+          mip) flags="--mode mip" ;;
+        esac
+        for t in 1 2; do
+          # shellcheck disable=SC2086
+          read -r _ med first cpu <<<"$(tvr_ms $flags --threads $t)"
+          echo "$m-t$t $med $cpu $first" >> "$raw"
+        done
+      done
+    done
+    cell() {  # key -> "wall (cpu)", medians over the rounds
+      printf "%s (%s)" "$(awk -v k="$1" '$1 == k {print $2}' "$raw" | median)" "$(awk -v k="$1" '$1 == k {print $3}' "$raw" | median)"
+    }
+    echo "median over $REPS rounds of the median frame; each cell wall ms (CPU ms of the process, every"
+    echo "thread). tvr: $FRAMES frames of one process, the prepared volume reused, the frames after the"
+    echo "first; first frame: wall ms with the preparation. VolPack: 10 frames after a warm-up, its"
     echo "preparation (normals, octree or classification) not counted; VolPack renders on one core."
     echo
-    echo "| frame | tvr, 1 thread | tvr, 2 threads | tvr first frame, 1 thread | stage model, 1 thread | VolPack octree, 1 core | VolPack pre-classified |"
-    echo "|---|---|---|---|---|---|---|"
+    echo "| frame | tvr, 1 thread | tvr, 2 threads | tvr first frame, 1 thread | VolPack octree, 1 core | VolPack pre-classified |"
+    echo "|---|---|---|---|---|---|"
     for m in composite-phong firsthit-phong mip; do
       case "$m" in
-        composite-phong) flags="--mode composite --tf ct-bone --shading phong"; label="composite \`--tf ct-bone --shading phong\`" ;;
-        firsthit-phong) flags="--mode firsthit --threshold 80 --shading phong"; label="first hit \`--threshold 80 --shading phong\`" ;;
-        mip) flags="--mode mip"; label="MIP" ;;
+        composite-phong) label="composite \`--tf ct-bone --shading phong\`" ;;
+        firsthit-phong) label="first hit \`--threshold 80 --shading phong\`" ;;
+        mip) label="MIP" ;;
       esac
-      # shellcheck disable=SC2086
-      read -r b1 m1 f1 <<<"$(tvr_ms $flags --threads 1)"
-      # shellcheck disable=SC2086
-      read -r b2 m2 _ <<<"$(tvr_ms $flags --threads 2)"
-      # shellcheck disable=SC2086
-      read -r bm mm _ <<<"$(tvr_ms $flags --threads 1 --engine model)"
+      first=$(awk -v k="$m-t1" '$1 == k {print $4}' "$raw" | median)
       v1=""; v2=""
-      if [ "$m" = composite-phong ]; then v1=$vp_oct; v2=$vp_cls; fi
-      echo "| $label | $b1 ($m1) | $b2 ($m2) | $f1 | $bm ($mm) | $v1 | $v2 |"
+      if [ "$m" = composite-phong ]; then v1=$(cell vp-octree); v2=$(cell vp-classified); fi
+      echo "| $label | $(cell "$m-t1") | $(cell "$m-t2") | $first | $v1 | $v2 |"
     done
     echo
-    echo "VolPack preparation: $(awk '{printf "%s %s ms; ", $2, $7}' <<<"$vp_log")load average $(cut -d' ' -f1-3 /proc/loadavg)"
+    echo "VolPack preparation: octree $(awk '$1 == "vp-octree" {print $4}' "$raw" | median) ms, classified $(awk '$1 == "vp-classified" {print $4}' "$raw" | median) ms; load average $(cut -d' ' -f1-3 /proc/loadavg)"
   } | tee "$dir/volpack.txt"
 else
   echo "(volpack_bench not built: scripts/setup-deps.sh installs libvolpack1-dev; then re-run cmake)" | tee "$dir/volpack.txt"

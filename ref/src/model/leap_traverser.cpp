@@ -14,14 +14,23 @@ BrickMap BrickScan::run(const Volume& vol, uint32_t lb) {
   const size_t n = size_t(m.bdims[0]) * m.bdims[1] * m.bdims[2];
   m.min.assign(n, 255);
   m.max.assign(n, 0);
+  // Row by row; each row's voxels of one brick folded first, then into the brick.
+  const size_t nx = size_t(vol.nx());
   for (int z = 0; z < vol.nz(); ++z)
-    for (int y = 0; y < vol.ny(); ++y)
-      for (int x = 0; x < vol.nx(); ++x) {
-        const size_t i = m.index(uint32_t(x) >> lb, uint32_t(y) >> lb, uint32_t(z) >> lb);
-        const uint8_t v = vol.at(x, y, z);
-        m.min[i] = std::min(m.min[i], v);
-        m.max[i] = std::max(m.max[i], v);
+    for (int y = 0; y < vol.ny(); ++y) {
+      const uint8_t* row = vol.data.data() + nx * (size_t(y) + size_t(vol.ny()) * size_t(z));
+      const size_t first = m.index(0, uint32_t(y) >> lb, uint32_t(z) >> lb);
+      for (uint32_t bx = 0; bx < m.bdims[0]; ++bx) {
+        const size_t x0 = size_t(bx) << lb, x1 = std::min(nx, x0 + b);
+        uint8_t lo = 255, hi = 0;
+        for (size_t x = x0; x < x1; ++x) {
+          lo = std::min(lo, row[x]);
+          hi = std::max(hi, row[x]);
+        }
+        m.min[first + bx] = std::min(m.min[first + bx], lo);
+        m.max[first + bx] = std::max(m.max[first + bx], hi);
       }
+    }
   return m;
 }
 
