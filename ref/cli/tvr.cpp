@@ -4,6 +4,7 @@
 // Renders with FastRenderer unless --engine model; --frames N renders a turntable with the
 // prepared volume reused. `tvr view ...` runs the window, tvr-view (viewer/), with the same
 // arguments.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -155,6 +156,10 @@ int run(int argc, char** argv) {
   if (t.frames > 1 && o.command == "slice") throw tvr::UsageError("--frames applies to render, not slice");
   if (t.psnr && !o.stats) throw tvr::UsageError("--psnr is a --stats line: give --stats too");
 
+  // A frame allocates a few MB of planes, some on the pool's threads; from the heap they are
+  // reused frame after frame, where glibc's default (mmap above 128 KB, more after a free)
+  // can give fresh pages that the kernel zeroes every frame (seen: a tenth of a 2-thread frame).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   const tvr::Volume vol = tvr::load_source(o);
   std::unique_ptr<tvr::FastRenderer> fast;
   if (t.fast) fast = std::make_unique<tvr::FastRenderer>(vol, o.threads);
