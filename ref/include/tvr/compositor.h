@@ -2,6 +2,7 @@
 // minip, composite) for the P lanes of a bundle, fed in order of s with SAMPLE and LEAP beats.
 // Twin of tvr_compositor.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +34,7 @@ class Compositor {
   // q(x) = x + (x >> 7): 8-bit 0..255 -> 0..256.
   static uint32_t q8(uint32_t x) { return x + (x >> 7); }
   // U0.16-ish accumulator 0..65536 -> 8 bits: min(255, (X*255 + 32768) >> 16).
-  static uint32_t to8(uint32_t x);
+  static uint32_t to8(uint32_t x) { return std::min<uint32_t>(255, (x * 255u + 32768u) >> 16); }
   // Average's U8.8 mean: count ? (sum*256 + count/2) / count : 0.
   static uint32_t mean88(uint32_t sum, uint32_t count);
 

@@ -20,8 +20,6 @@ bool Compositor::all_done() const {
   return true;
 }
 
-uint32_t Compositor::to8(uint32_t x) { return std::min<uint32_t>(255, (x * 255u + 32768u) >> 16); }
-
 uint32_t Compositor::mean88(uint32_t sum, uint32_t count) {
   return count ? (sum * 256u + count / 2) / count : 0;
 }

@@ -287,7 +287,10 @@ void Shade::run(BasePlaneImage& bp, const Volume& vol) const {
     throw Error("shade: base-plane image size does not match its pixels");
   if ((cfg_.normals == NormalMethod::Gradient || cfg_.normals == NormalMethod::Sobel) && vol.data.size() != vol.size())
     throw Error("shade: volume " + vol.name + " has no data for gradient normals");
-  const std::vector<Normal> n = smooth(bp, normals(bp, vol));
+  const std::vector<Normal> raw = normals(bp, vol);
+  const bool smoothing = cfg_.smooth_k == 3 || cfg_.smooth_k == 5;
+  const std::vector<Normal> smoothed = smoothing ? smooth(bp, raw) : std::vector<Normal>();
+  const std::vector<Normal>& n = smoothing ? smoothed : raw;
   // White material: every hit is lit as rgb 255 (alpha kept), so the hit value's steps from
   // voxel layer to voxel layer do not show.
   const uint32_t material = cfg_.white_material ? 0x00FFFFFFu : 0u;
