@@ -156,10 +156,12 @@ int run(int argc, char** argv) {
   if (t.frames > 1 && o.command == "slice") throw tvr::UsageError("--frames applies to render, not slice");
   if (t.psnr && !o.stats) throw tvr::UsageError("--psnr is a --stats line: give --stats too");
 
-  // A frame allocates a few MB of planes, some on the pool's threads; from the heap they are
-  // reused frame after frame, where glibc's default (mmap above 128 KB, more after a free)
-  // can give fresh pages that the kernel zeroes every frame (seen: a tenth of a 2-thread frame).
+  // A frame allocates a few MB of planes, some on the pool's threads; kept in the heap they are
+  // reused frame after frame, where glibc's defaults (mmap above 128 KB, the heap's top given
+  // back above 128 KB free) can give fresh pages that the kernel zeroes (seen in profiles:
+  // page clearing up to a tenth of the time).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   const tvr::Volume vol = tvr::load_source(o);
   std::unique_ptr<tvr::FastRenderer> fast;
   if (t.fast) fast = std::make_unique<tvr::FastRenderer>(vol, o.threads);

@@ -98,18 +98,14 @@ Normal normalize_q14(const Normal& n, const std::array<uint32_t, kRsqrtLutSize>&
   if (m == 0) return {0, 0, 0};
   // Bring the largest magnitude into [2^11, 2^12) by one shift of all components: with
   // m in [2^t, 2^(t+1)), up by 11 - t or down by t - 11.
+  // (Shifts by 0 instead of branches: the magnitudes vary from pixel to pixel.)
   const int t = 63 - __builtin_clzll(uint64_t(m));
-  if (t < 11) {
-    for (int64_t& c : v) c *= int64_t(1) << (11 - t);
-  } else if (t > 11) {
-    for (int64_t& c : v) c >>= t - 11;
-  }
-  int64_t r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  const int up = std::max(0, 11 - t), down = std::max(0, t - 11);
+  for (int64_t& c : v) c = (c * (int64_t(1) << up)) >> down;
   // One more halving brings r = N.N into the table's range [2^22, 2^24).
-  if (r >= (int64_t(1) << 24)) {
-    for (int64_t& c : v) c >>= 1;
-    r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  }
+  const int half = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] >= (int64_t(1) << 24) ? 1 : 0;
+  for (int64_t& c : v) c >>= half;
+  const int64_t r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   const int64_t idx = std::clamp<int64_t>((r >> 15) - 128, 0, kRsqrtLutSize - 1);
   const int64_t k = rsqrt[size_t(idx)];
   Normal out;
