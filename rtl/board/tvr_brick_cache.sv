@@ -82,8 +82,9 @@ module tvr_brick_cache #(
   fill_e             fl_state_q;
   logic [BrickW-1:0] fl_brick_q;
   logic [CntW-1:0]   fl_cnt_q;
-  logic              miss_any;
-  logic [BrickW-1:0] miss_brick;
+  logic              miss_any, miss_q;
+  logic [BrickW-1:0] miss_brick, miss_brick_q;
+  logic [20:0]       sd_addr_q;
   always_comb begin
     miss_any = 1'b0;
     miss_brick = '0;
@@ -93,11 +94,18 @@ module tvr_brick_cache #(
         miss_brick = slot_brick_q[p];
       end
   end
+  // The miss is registered (a fill starts a cycle later; a missing slot waits for it anyway,
+  // and no fill ends in that cycle), so the tag compare does not reach the fill logic.
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) miss_q <= 1'b0;
+    else         miss_q <= miss_any;
+  end
+  always_ff @(posedge clk_i) miss_brick_q <= miss_brick;
 
   assign sd_req_valid_o = fl_state_q == FlReq;
-  assign sd_req_addr_o  = fill_base_i + 21'(fl_brick_q) * 21'(Bursts);
+  assign sd_req_addr_o  = sd_addr_q;
   assign sd_req_len_o   = 6'(Bursts - 1);
-  assign fill_o         = fl_state_q == FlIdle && miss_any && !invalidate_i;
+  assign fill_o         = fl_state_q == FlIdle && miss_q && !invalidate_i;
 
   logic fill_done;
   assign fill_done = fl_state_q == FlData && sd_rdata_valid_i && fl_cnt_q == '1;
@@ -117,13 +125,16 @@ module tvr_brick_cache #(
         end
         default: fl_state_q <= FlIdle;   // FlSettle: the filled bank's slot is served first
       endcase
-      if (fill_o) tag_valid_q[IndexW'(miss_brick)] <= 1'b0;
+      if (fill_o) tag_valid_q[IndexW'(miss_brick_q)] <= 1'b0;
       if (fill_done) tag_valid_q[IndexW'(fl_brick_q)] <= 1'b1;
       if (invalidate_i) tag_valid_q <= '0;
     end
   end
   always_ff @(posedge clk_i) begin
-    if (fill_o) fl_brick_q <= miss_brick;
+    if (fill_o) begin
+      fl_brick_q <= miss_brick_q;
+      sd_addr_q  <= fill_base_i + 21'(miss_brick_q) * 21'(Bursts);
+    end
     if (fill_done) tag_q[IndexW'(fl_brick_q)] <= fl_brick_q;
   end
 

@@ -4,6 +4,8 @@
 // random latency, gaps between words) and checks each fill's address and length. Every
 // response must be the voxel of the plain memory that the core's skewed layout puts at
 // (bank, word), in request order per bank; now and then invalidate_i clears the lines.
+// Then the cache (P = 4) filled through tvr_sdram_ctrl from the data-sheet SDRAM model
+// (tb/sdram_model.h) holding the bricks: the same checks, no SDRAM fault, the fill time.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -15,7 +17,9 @@
 #include "Vbrick_cache_p2.h"
 #include "Vbrick_cache_p4.h"
 #include "Vbrick_cache_p8.h"
+#include "Vbrick_sdram.h"
 #include "board_sig.h"
+#include "sdram_model.h"
 
 using board_sig::get_bits;
 using board_sig::set_bits;
@@ -167,4 +171,106 @@ TEST_CASE("brick_cache: random requests of P = 2, 4, 8 banks equal the plain mem
                 100.0 * double(r.st.fills) / double(r.st.responses),
                 double(r.st.responses) / double(r.st.cycles));
   }
+}
+
+TEST_CASE("brick_cache: filled through tvr_sdram_ctrl from the data-sheet SDRAM model", "[rtl]") {
+  constexpr int kLanes = 4, kWordW = 7, kBricks = 1 << kBrickW;
+  auto ctx = std::make_unique<VerilatedContext>();
+  auto m = std::make_unique<Vbrick_sdram>(ctx.get());
+  tvr_tb::SdramTiming t;
+  t.tck_ps = 10000;
+  tvr_tb::SdramModel chip(t, 21);
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  // The bricks in the chip (through its back door) and in a plain memory: brick n at burst
+  // kBase + 32 n, word i = bytes 2i, 2i + 1.
+  std::vector<uint8_t> plain(size_t(kBricks) * kBrickBytes);
+  for (auto& b : plain) b = uint8_t(rng());
+  for (int n = 0; n < kBricks; ++n)
+    for (int i = 0; i < kBrickBytes / 2; ++i) {
+      const uint32_t w = (kBase + 32u * uint32_t(n)) * 8u + uint32_t(i);
+      const size_t at = size_t(n) * kBrickBytes + size_t(2 * i);
+      chip.at(int((w >> 9) & 3), int(w >> 11), int(w & 511)) = uint16_t(plain[at] | (plain[at + 1] << 8));
+    }
+  auto voxel = [&](int brick, int p, int w) {
+    const int z = w / 16, y = (w / 2) % 8, x = (w % 2) * kLanes + (((p - y - z) % kLanes) + kLanes) % kLanes;
+    return plain[size_t(brick) * kBrickBytes + size_t(x + 8 * y + 64 * z)];
+  };
+
+  m->clk_i = 0;
+  m->rst_ni = 0;
+  m->fill_base_i = kBase;
+  m->eval();
+  m->clk_i = 1;
+  m->eval();
+  m->rst_ni = 1;
+
+  struct Bank { bool valid = false; int brick = 0, word = 0, issued = 0; std::deque<uint8_t> expected; };
+  std::vector<Bank> bank(static_cast<size_t>(kLanes));
+  const int per_bank = 20000;
+  int cur = 0;
+  uint64_t issued_all = 0, fills = 0, responses = 0, mismatches = 0, c = 0, first_req = 0;
+  auto done = [&] {
+    for (auto& b : bank) if (b.issued < per_bank || b.valid || !b.expected.empty()) return false;
+    return true;
+  };
+  const uint64_t limit = 3000000;
+  for (; !done() && c < limit; ++c) {
+    const bool run = m->init_done_o;
+    if (run && first_req == 0) first_req = c;
+    for (int p = 0; p < kLanes; ++p) {
+      Bank& b = bank[size_t(p)];
+      if (run && !b.valid && b.issued < per_bank && uni(rng) < 0.7) {
+        b.valid = true;
+        const double u = uni(rng);
+        b.brick = u < 0.9 ? cur : u < 0.995 ? (cur ^ 1) : u < 0.998 ? (cur + 16) % kBricks : int(rng() % kBricks);
+        b.word = int(rng() % 128u);
+      }
+      set_bits(m->req_valid_i, p, 1, b.valid);
+      set_bits(m->req_brick_i, p * kBrickW, kBrickW, uint64_t(b.brick));
+      set_bits(m->req_word_i, p * kWordW, kWordW, uint64_t(b.word));
+    }
+    m->sdram_dq_i = chip.dq_for_edge(chip.edge());
+    m->clk_i = 0;
+    m->eval();
+    tvr_tb::SdramPins pins;
+    pins.cs_n = m->sdram_cs_n_o;
+    pins.ras_n = m->sdram_ras_n_o;
+    pins.cas_n = m->sdram_cas_n_o;
+    pins.we_n = m->sdram_we_n_o;
+    pins.ba = m->sdram_ba_o;
+    pins.a = m->sdram_a_o;
+    pins.dqm = m->sdram_dqm_o;
+    pins.dq = m->sdram_dq_o;
+    pins.dq_oe = m->sdram_dq_oe_o;
+    chip.tick(pins);
+    for (int p = 0; p < kLanes; ++p) {
+      Bank& b = bank[size_t(p)];
+      if (get_bits(m->rsp_valid_o, p, 1)) {
+        REQUIRE(!b.expected.empty());
+        if (uint8_t(get_bits(m->rsp_data_o, p * 8, 8)) != b.expected.front()) ++mismatches;
+        b.expected.pop_front();
+        ++responses;
+      }
+      if (b.valid && get_bits(m->req_ready_o, p, 1)) {
+        b.expected.push_back(voxel(b.brick, p, b.word));
+        b.valid = false;
+        ++b.issued;
+        if (++issued_all % (256 * kLanes) == 0) cur = int(rng() % kBricks);
+      }
+    }
+    if (m->fill_o) ++fills;
+    m->clk_i = 1;
+    m->eval();
+  }
+  INFO(chip.first_fault());
+  CHECK(chip.faults().empty());
+  CHECK(c < limit);
+  CHECK(responses == uint64_t(kLanes) * per_bank);
+  CHECK(mismatches == 0);
+  CHECK(fills > 100);
+  std::printf("brick_cache P = 4 through tvr_sdram_ctrl (100 MHz): %llu responses, %llu fills, "
+              "%.0f cycles of the run per fill, %.2f responses/cycle\n",
+              (unsigned long long)responses, (unsigned long long)fills,
+              double(c - first_req) / double(fills), double(responses) / double(c - first_req));
 }

@@ -42,4 +42,10 @@ foreach(_p 2 4 8)
     VERILATOR_ARGS -Wall -GLanes=${_p} -GIndexW=4 -GBrickW=9 OPT_FAST -O2)
 endforeach()
 
+# The cache filled through the SDRAM controller (a bench top in tests/rtl/).
+verilate(tvr_board_io_tests PREFIX Vbrick_sdram TOP_MODULE tb_brick_sdram
+  SOURCES ${_io_rtl}/tvr_brick_cache.sv ${_io_rtl}/tvr_sdram_ctrl.sv
+          ${CMAKE_CURRENT_LIST_DIR}/tb_brick_sdram.sv
+  VERILATOR_ARGS -Wall OPT_FAST -O2)
+
 catch_discover_tests(tvr_board_io_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 300 LABELS rtl)
