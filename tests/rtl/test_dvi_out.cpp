@@ -3,7 +3,8 @@
 // tb/tmds.h's lane decoder (boundary from the control tokens), rebuilt into frames. Checks the
 // raster (525 lines of 800 symbols, hsync 96 wide, vsync 2 lines, 640x480 active pixels at
 // their place after the syncs), every pixel against the source's pattern, the clock lane, and
-// that every symbol is a legal, DC-balanced one.
+// that every symbol is a legal, DC-balanced one; then with the pixel clock rising 1 and 3
+// shift cycles later (the serializer's toggle synchroniser takes any phase).
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -26,9 +27,9 @@ uint32_t pattern(uint32_t x, uint32_t y, uint32_t n) {
   return h & 0xFFFFFFu;
 }
 
-}  // namespace
-
-TEST_CASE("dvi_out: 640x480 at 60 Hz decoded from the TMDS pins, every pixel", "[rtl]") {
+// One run with the pixel clock rising at shift cycle `phase` (0..4) of its five; `frames`
+// captured frames are checked (2 need 3 frames of simulation).
+void check_dvi(int phase, size_t frames_checked) {
   auto ctx = std::make_unique<VerilatedContext>();
   auto m = std::make_unique<Vdvi_out>(ctx.get());
   constexpr int kHTotal = 800, kVTotal = 525;
@@ -47,37 +48,43 @@ TEST_CASE("dvi_out: 640x480 at 60 Hz decoded from the TMDS pins, every pixel", "
   uint32_t source_frame = 0;
   bool frames_seen = false;
   uint64_t clock_words = 0, bad_clock_words = 0;
-  // Three frames and a bit: lock in frame 0, capture frames 1 and 2 (closed by the next vsync).
-  const uint64_t pixel_cycles = 3 * kFrameCycles + 20 * kHTotal;
-  for (uint64_t pc = 0; pc < pixel_cycles; ++pc) {
-    // The block-RAM-like source: the request seen before the edge is answered after it.
-    const bool req = m->px_de_o;
-    const uint32_t rx = m->px_x_o, ry = m->px_y_o;
-    if (m->frame_o) {
-      if (frames_seen) ++source_frame;
-      frames_seen = true;
+  // Lock in frame 0, capture frames 1 .. (each closed by the next vsync).
+  const uint64_t pixel_cycles = (frames_checked + 1) * kFrameCycles + 20 * kHTotal;
+  bool req = false;
+  uint32_t rx = 0, ry = 0;
+  for (uint64_t sc = 0; sc < 5 * pixel_cycles; ++sc) {
+    const int s = int(sc % 5);
+    m->clk_shift_i = 1;
+    if (s == phase) {
+      // The block-RAM-like source: the request seen before the edge is answered after it.
+      req = m->px_de_o;
+      rx = m->px_x_o;
+      ry = m->px_y_o;
+      if (m->frame_o) {
+        if (frames_seen) ++source_frame;
+        frames_seen = true;
+      }
+      m->clk_pixel_i = 1;
     }
-    for (int s = 0; s < 5; ++s) {
-      m->clk_shift_i = 1;
-      if (s == 0) m->clk_pixel_i = 1;
+    m->eval();
+    if (s == phase) {
+      m->px_rgb_i = req ? pattern(rx, ry, source_frame) : 0xABCDEF;  // blanking: junk
       m->eval();
-      if (s == 0) m->px_rgb_i = req ? pattern(rx, ry, source_frame) : 0xABCDEF;  // blanking: junk
-      m->eval();
-      for (int half = 0; half < 2; ++half) {
-        if (half == 1) {
-          m->clk_shift_i = 0;
-          if (s == 2) m->clk_pixel_i = 0;  // pixel clock low for the second half (5 half periods)
-          m->eval();
-        }
-        bool done[4];
-        for (int l = 0; l < 4; ++l) done[l] = lanes[size_t(l)].push_bit((m->tmds_o >> l) & 1);
-        if (done[0] && done[1] && done[2])
-          capture.push(lanes[0].symbol(), lanes[1].symbol(), lanes[2].symbol());
-        // The clock lane is cut at the blue lane's boundary: 0000011111 (ones first).
-        if (done[0]) {
-          ++clock_words;
-          if (lanes[3].word() != 0x01F) ++bad_clock_words;
-        }
+    }
+    for (int half = 0; half < 2; ++half) {
+      if (half == 1) {
+        m->clk_shift_i = 0;
+        if (s == (phase + 2) % 5) m->clk_pixel_i = 0;  // low for the second 5 half periods
+        m->eval();
+      }
+      bool done[4];
+      for (int l = 0; l < 4; ++l) done[l] = lanes[size_t(l)].push_bit((m->tmds_o >> l) & 1);
+      if (done[0] && done[1] && done[2])
+        capture.push(lanes[0].symbol(), lanes[1].symbol(), lanes[2].symbol());
+      // The clock lane is cut at the blue lane's boundary: 0000011111 (ones first).
+      if (done[0]) {
+        ++clock_words;
+        if (lanes[3].word() != 0x01F) ++bad_clock_words;
       }
     }
   }
@@ -88,12 +95,12 @@ TEST_CASE("dvi_out: 640x480 at 60 Hz decoded from the TMDS pins, every pixel", "
     CHECK(lanes[size_t(l)].errors() == 0);
     CHECK(lanes[size_t(l)].max_abs_disparity() <= 8);
   }
-  CHECK(clock_words > 2 * kFrameCycles);
+  CHECK(clock_words > frames_checked * kFrameCycles);
   CHECK(bad_clock_words == 0);
 
   const auto& frames = capture.frames();
-  REQUIRE(frames.size() >= 2);
-  for (size_t f = 0; f < 2; ++f) {
+  REQUIRE(frames.size() >= frames_checked);
+  for (size_t f = 0; f < frames_checked; ++f) {
     const DviFrame& fr = frames[f];
     INFO("captured frame " << f);
     CHECK(fr.errors == 0);
@@ -121,5 +128,18 @@ TEST_CASE("dvi_out: 640x480 at 60 Hz decoded from the TMDS pins, every pixel", "
     }
     CHECK(short_rows == 0);
     CHECK(bad_pixels == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("dvi_out: 640x480 at 60 Hz decoded from the TMDS pins, every pixel", "[rtl]") {
+  check_dvi(0, 2);
+}
+
+TEST_CASE("dvi_out: any phase of the pixel clock against the shift clock gives the same frame", "[rtl]") {
+  for (int phase : {1, 3}) {
+    INFO("pixel clock rising at shift cycle " << phase);
+    check_dvi(phase, 1);
   }
 }
