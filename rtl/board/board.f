@@ -13,3 +13,4 @@ tvr_tmds_serializer.sv
 tvr_dvi_out.sv
 tvr_sdram_ctrl.sv
 tvr_brick_cache.sv
+tvr_sdram_arbiter.sv

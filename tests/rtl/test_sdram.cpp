@@ -8,6 +8,9 @@
 //    a few hot rows, bursts of 1..32), longer than the 64 ms refresh window: every read word
 //    equals a plain C++ memory, no fault; bandwidth printed, also for sequential 512-byte lines.
 // 3. A controller built with too short tRCD and tRP: the model catches it.
+// 4. Three clients through tvr_sdram_arbiter onto the controller, random traffic into
+//    overlapping addresses (client 0 light, client 2 saturating): every read equals the plain
+//    memory in the order the arbiter granted, no fault, every client served; shares printed.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -19,6 +22,8 @@
 #include "Vsdram_ctrl_cl2.h"
 #include "Vsdram_ctrl_cl3.h"
 #include "Vsdram_ctrl_bad.h"
+#include "Vsdram_arbiter.h"
+#include "board_sig.h"
 #include "sdram_model.h"
 
 using tvr_tb::SdramFault;
@@ -367,4 +372,131 @@ TEST_CASE("sdram_ctrl: a controller built with short tRCD and tRP is caught by t
   INFO(st.first_fault);
   CHECK(st.trcd);
   CHECK(st.trp);
+}
+
+TEST_CASE("sdram_arbiter: three clients onto one controller, random traffic, no fault, no error", "[rtl]") {
+  using board_sig::get_bits;
+  using board_sig::set_bits;
+  auto ctx = std::make_unique<VerilatedContext>();
+  auto m = std::make_unique<Vsdram_arbiter>(ctx.get());
+  SdramTiming t;
+  t.tck_ps = 10000;
+  SdramModel chip(t, 31);
+  std::mt19937 rng(32);
+  constexpr uint32_t kBursts = 1u << 21;
+  std::vector<uint16_t> plain(size_t(kBursts) * 8);
+  for (uint32_t b = 0; b < kBursts; ++b) {
+    int bank, row, col;
+    split(b, bank, row, col);
+    for (int i = 0; i < 8; ++i) plain[size_t(b) * 8 + size_t(i)] = chip.at(bank, row, col + i);
+  }
+  struct Client {
+    bool valid = false, write = false;
+    uint32_t addr = 0, len = 0;
+    std::vector<std::pair<uint16_t, uint8_t>> words;  // of the request waiting
+    std::deque<std::pair<uint16_t, uint8_t>> wq;      // write words granted, not yet taken
+    std::deque<uint16_t> rq;                          // read words granted, not yet returned
+    uint64_t requests = 0, bytes = 0, mismatches = 0;
+  };
+  std::array<Client, 3> cl;
+  m->clk_i = 0;
+  m->rst_ni = 0;
+  m->req_valid_i = 0;
+  m->eval();
+  m->clk_i = 1;
+  m->eval();
+  m->rst_ni = 1;
+  const uint64_t cycles = 400000;
+  uint64_t start = 0;
+  for (uint64_t c = 0; c < cycles + 3000; ++c) {
+    if (!start && m->init_done_o) start = c;
+    for (int k = 0; k < 3; ++k) {
+      Client& x = cl[size_t(k)];
+      // A new request when the last is granted (its data may still flow): client 0 (the
+      // highest priority, e.g. video) light, client 2 as often as it can.
+      static const unsigned kEvery[3] = {400, 200, 3};
+      if (!x.valid && c < cycles && m->init_done_o && rng() % kEvery[k] == 0) {
+        x.valid = true;
+        x.write = rng() % 2;
+        x.len = 1 + ((rng() % 4 == 0) ? 31 : rng() % 8);
+        x.addr = (rng() % 2) ? rng() % kBursts : (((rng() % 4) << 8) | ((rng() % 4) << 6) | (rng() % 64));
+        x.words.clear();
+        if (x.write)
+          for (uint32_t i = 0; i < 8 * x.len; ++i)
+            x.words.push_back({uint16_t(rng()), uint8_t((rng() % 8 == 0) ? rng() % 4 : 3)});
+      }
+      set_bits(m->req_valid_i, k, 1, x.valid);
+      set_bits(m->req_write_i, k, 1, x.write);
+      set_bits(m->req_addr_i, 21 * k, 21, x.addr);
+      set_bits(m->req_len_i, 6 * k, 6, x.len - 1);
+      set_bits(m->wdata_i, 16 * k, 16, x.wq.empty() ? 0 : x.wq.front().first);
+      set_bits(m->wmask_i, 2 * k, 2, x.wq.empty() ? 0 : x.wq.front().second);
+    }
+    m->sdram_dq_i = chip.dq_for_edge(chip.edge());
+    m->clk_i = 0;
+    m->eval();
+    SdramPins p;
+    p.cs_n = m->sdram_cs_n_o;
+    p.ras_n = m->sdram_ras_n_o;
+    p.cas_n = m->sdram_cas_n_o;
+    p.we_n = m->sdram_we_n_o;
+    p.ba = m->sdram_ba_o;
+    p.a = m->sdram_a_o;
+    p.dqm = m->sdram_dqm_o;
+    p.dq = m->sdram_dq_o;
+    p.dq_oe = m->sdram_dq_oe_o;
+    chip.tick(p);
+    int granted = 0;
+    for (int k = 0; k < 3; ++k) {
+      Client& x = cl[size_t(k)];
+      if (get_bits(m->wdata_ready_o, k, 1)) {
+        REQUIRE(!x.wq.empty());
+        x.wq.pop_front();
+      }
+      if (get_bits(m->rdata_valid_o, k, 1)) {
+        REQUIRE(!x.rq.empty());
+        if (m->rdata_o != x.rq.front()) ++x.mismatches;
+        x.rq.pop_front();
+      }
+      if (x.valid && get_bits(m->req_ready_o, k, 1)) {
+        // Granted: the controller runs it after every request granted before it.
+        ++granted;
+        size_t wi = 0;
+        for (uint32_t b = 0; b < x.len; ++b)
+          for (int i = 0; i < 8; ++i) {
+            uint16_t& w = plain[size_t((x.addr + b) % kBursts) * 8 + size_t(i)];
+            if (x.write) {
+              const auto [v, mask] = x.words[wi++];
+              x.wq.push_back({v, mask});
+              if (mask & 1) w = uint16_t((w & 0xFF00) | (v & 0x00FF));
+              if (mask & 2) w = uint16_t((w & 0x00FF) | (v & 0xFF00));
+            } else {
+              x.rq.push_back(w);
+            }
+          }
+        x.valid = false;
+        ++x.requests;
+        x.bytes += 16ull * x.len;
+      }
+    }
+    REQUIRE(granted <= 1);
+    m->clk_i = 1;
+    m->eval();
+  }
+  INFO(chip.first_fault());
+  CHECK(chip.faults().empty());
+  uint64_t bytes = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Client& x = cl[size_t(k)];
+    INFO("client " << k);
+    CHECK(x.mismatches == 0);
+    CHECK(x.wq.empty());
+    CHECK(x.rq.empty());
+    CHECK(x.requests > 100);
+    bytes += x.bytes;
+  }
+  std::printf("sdram_arbiter 3 clients at 100 MHz: %.3f bytes/cycle in all; client 0 / 1 / 2: "
+              "%llu / %llu / %llu requests\n", double(bytes) / double(cycles - start),
+              (unsigned long long)cl[0].requests, (unsigned long long)cl[1].requests,
+              (unsigned long long)cl[2].requests);
 }

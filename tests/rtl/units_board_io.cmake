@@ -48,4 +48,10 @@ verilate(tvr_board_io_tests PREFIX Vbrick_sdram TOP_MODULE tb_brick_sdram
           ${CMAKE_CURRENT_LIST_DIR}/tb_brick_sdram.sv
   VERILATOR_ARGS -Wall OPT_FAST -O2)
 
+# Three clients through the arbiter onto the controller (a bench top in tests/rtl/).
+verilate(tvr_board_io_tests PREFIX Vsdram_arbiter TOP_MODULE tb_sdram_arbiter
+  SOURCES ${_io_rtl}/tvr_sdram_arbiter.sv ${_io_rtl}/tvr_sdram_ctrl.sv
+          ${CMAKE_CURRENT_LIST_DIR}/tb_sdram_arbiter.sv
+  VERILATOR_ARGS -Wall OPT_FAST -O2)
+
 catch_discover_tests(tvr_board_io_tests TEST_PREFIX "rtl/" PROPERTIES TIMEOUT 300 LABELS rtl)
