@@ -1,9 +1,9 @@
 // The SDRAM data-sheet model (tb/sdram_model.h) and rtl/board/tvr_sdram_ctrl.sv.
 // 1. The model's checker on hand-written command sequences: a legal one passes and reads back
 //    what it wrote; each deliberately wrong one (tRCD, tRP, tRAS, tRC, tRRD, tWR, tMRD short, a
-//    command in the power-up wait, ACTIVE before the initialisation, READ / WRITE to a closed
-//    row, ACTIVE to an open bank, REFRESH with a row open, a missed refresh, bus contention, a
-//    CAS latency too fast for the clock) is caught as its own kind.
+//    row open past tRAS max, a command in the power-up wait, ACTIVE before the initialisation,
+//    READ / WRITE to a closed row, ACTIVE to an open bank, REFRESH with a row open, a missed
+//    refresh, bus contention, a CAS latency too fast for the clock) is caught as its own kind.
 // 2. The controller against the model under random read/write traffic (whole address space and
 //    a few hot rows, bursts of 1..32), longer than the 64 ms refresh window: every read word
 //    equals a plain C++ memory, no fault; bandwidth printed, also for sequential 512-byte lines.
@@ -168,6 +168,12 @@ TEST_CASE("sdram model: each wrong command sequence is caught", "[rtl]") {
   SECTION("ACTIVE to a bank with a row open") {
     Seq s; s.init(); s.active(0, 5); s.nop(8); s.active(0, 6); s.nop(4);
     CHECK(s.only(SdramFault::kRowOpen));
+  }
+  SECTION("a row open longer than tRAS max (100 us)") {
+    Seq s; s.init(); s.active(1, 9); s.nop(10001); s.precharge(1); s.nop(4);
+    CHECK(s.only(SdramFault::kTrasMax));
+    Seq u; u.init(); u.active(1, 9); u.nop(9990); u.precharge(1); u.nop(4);
+    CHECK(u.m.faults().empty());
   }
   SECTION("REFRESH with a row open") {
     Seq s; s.init(); s.active(2, 5); s.nop(8); s.refresh(); s.nop(8);
