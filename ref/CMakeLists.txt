@@ -4,8 +4,9 @@
 # options).
 file(GLOB_RECURSE TVR_REF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # The OpenImageIO side of image I/O is a plugin, loaded only when an image is read or written
-# (src/io/image_io_plugin.h): OpenImageIO's libraries cost a process more than a render.
-set(TVR_IMAGE_IO_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/io/image_io.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/io/image_io_plugin.cpp)
+# in a format other than PNG (src/io/image_io_plugin.h): OpenImageIO's libraries cost a
+# process more than a render.
+set(TVR_IMAGE_IO_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/io/image_io_oiio.cpp)
 list(REMOVE_ITEM TVR_REF_SOURCES ${TVR_IMAGE_IO_PLUGIN_SOURCES})
 add_library(tvr_image_io MODULE ${TVR_IMAGE_IO_PLUGIN_SOURCES})
 target_include_directories(tvr_image_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -58,10 +58,6 @@ want |= {"tb/tvr_sim.cpp"} | {"tb/" + f for f in lib.group(1).split() if f != "s
 hdr = {n for n in names("testbench") if n.endswith(".h")}
 want_h = {os.path.relpath(os.path.join(r, f), src) for d in ("tb", "ref/include", "ref/src")
           for r, _, fs in os.walk(os.path.join(src, d)) for f in fs if f.endswith(".h")}
-# tvr-sim under FuseSoC links image_io.cpp (OpenImageIO) itself, not through the plugin loader.
-plugin = {"ref/src/io/image_io_loader.cpp", "ref/src/io/image_io_plugin.cpp"}
-want -= plugin
-want_h -= {"ref/src/io/image_io_plugin.h"}
 if hdr != want_h: bad.append("fileset testbench headers: missing %s, extra %s" % (sorted(want_h - hdr), sorted(hdr - want_h)))
 if cpp != want: bad.append("fileset testbench: missing %s, extra %s" % (sorted(want - cpp), sorted(cpp - want)))
 for fs in core["filesets"].values():

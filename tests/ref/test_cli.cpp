@@ -296,20 +296,27 @@ TEST_CASE("cli: the tvr binary's exit codes, messages and outputs", "[ref]") {
 }
 
 TEST_CASE("cli: an image I/O plugin that cannot be loaded is a clear error", "[ref]") {
-  const std::string out = (tmp_dir() / "no_plugin.png").string();
+  const std::string tif = (tmp_dir() / "no_plugin.tif").string(), png = (tmp_dir() / "no_plugin.png").string();
   const std::string not_elf = (tmp_dir() / "not_a_plugin.so").string();
   std::ofstream(not_elf) << "not a shared library\n";
   for (const std::string& plugin : {(tmp_dir() / "no_such_plugin.so").string(), not_elf}) {
     INFO(plugin);
-    std::filesystem::remove(out);
+    std::filesystem::remove(tif);
+    std::filesystem::remove(png);
     const std::string env = "TVR_IMAGE_IO_PLUGIN='" + plugin + "'";
-    Run r = tvr_run("render --phantom sphere:16 --viewport 20x20 --out '" + out + "'", env);
+    Run r = tvr_run("render --phantom sphere:16 --viewport 20x20 --out '" + tif + "'", env);
     CHECK(r.code == 1);
     CHECK_THAT(r.err, Catch::Contains("cannot load the OpenImageIO plugin") && Catch::Contains(plugin));
-    CHECK_FALSE(std::filesystem::exists(out));
-    // What reads or writes no image does not need the plugin.
+    CHECK_FALSE(std::filesystem::exists(tif));
+    // PNG files are written without the plugin, and --help needs no image I/O at all.
+    r = tvr_run("render --phantom sphere:16 --viewport 20x20 --out '" + png + "'", env);
+    CHECK(r.code == 0);
+    CHECK(std::filesystem::exists(png));
     r = tvr_run("--help", env);
     CHECK(r.code == 0);
   }
+  // The PNG written without the plugin reads back (through it) as the same render as a TIFF.
+  REQUIRE(tvr_run("render --phantom sphere:16 --viewport 20x20 --out '" + tif + "'").code == 0);
+  CHECK(read_image(png).rgba == read_image(tif).rgba);
   std::filesystem::remove(not_elf);
 }

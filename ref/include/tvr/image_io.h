@@ -1,6 +1,6 @@
 // Image files: the output image (viewport or slice) as gray, RGB, RGBA or 16-bit depth, and
-// 16-bit gray planes, through OpenImageIO (the format follows the file's extension: .png,
-// .tif, .exr, .pgm, ...). Writes go to a temporary file in the same directory that is renamed
+// 16-bit gray planes (the format follows the file's extension: .png written by tvr itself,
+// .tif, .exr, .pgm, ... and every read through OpenImageIO). Writes go to a temporary file in the same directory that is renamed
 // into place, so a half-written file is never left. Twin: none (host side; for the reference's
 // and the testbench's images alike).
 #pragma once

@@ -1,7 +1,7 @@
-// write_image / write_gray16 / read_image / read_gray16 of tvr_ref: each loads the image I/O
-// plugin (image_io_plugin.h) on first use and calls it. The plugin is $TVR_IMAGE_IO_PLUGIN
-// when that is set (and nothing else), else the first that loads of: where the build put it,
-// beside the executable, the dynamic linker's search path (an installed library).
+// image_io_plugin() (image_io_plugin.h): the table of image_io_oiio.cpp when it is linked
+// into the program, else the plugin loaded on first use: $TVR_IMAGE_IO_PLUGIN when that is set
+// (and nothing else), else the first that loads of: where the build put it, beside the
+// executable, the dynamic linker's search path (an installed library).
 #include <dlfcn.h>
 
 #include <cstdlib>
@@ -11,10 +11,20 @@
 #include "image_io_plugin.h"
 #include "tvr/error.h"
 
-namespace tvr {
-namespace {
+#ifndef TVR_IMAGE_IO_PLUGIN_NAME
+#define TVR_IMAGE_IO_PLUGIN_NAME "libtvr_image_io.so"
+#endif
+#ifndef TVR_IMAGE_IO_PLUGIN_PATH
+#define TVR_IMAGE_IO_PLUGIN_PATH TVR_IMAGE_IO_PLUGIN_NAME
+#endif
 
-const ImageIoPlugin& plugin() {
+// Defined when image_io_oiio.cpp is linked in.
+extern "C" const tvr::ImageIoPlugin* tvr_image_io_plugin() __attribute__((weak));
+
+namespace tvr {
+
+const ImageIoPlugin& image_io_plugin() {
+  if (tvr_image_io_plugin) return *tvr_image_io_plugin();
   static const ImageIoPlugin* table = nullptr;
   static std::string failure;
   static std::once_flag once;
@@ -49,36 +59,6 @@ const ImageIoPlugin& plugin() {
   });
   if (!table) throw Error(failure);
   return *table;
-}
-
-void check(bool ok, const std::string& err) {
-  if (!ok) throw Error(err);
-}
-
-}  // namespace
-
-void write_image(const std::string& path, const Image& img, ImageKind kind) {
-  std::string err;
-  check(plugin().write_image(path, img, kind, err), err);
-}
-
-void write_gray16(const std::string& path, int w, int h, const std::vector<uint16_t>& px) {
-  std::string err;
-  check(plugin().write_gray16(path, w, h, px, err), err);
-}
-
-Image read_image(const std::string& path) {
-  std::string err;
-  Image out;
-  check(plugin().read_image(path, out, err), err);
-  return out;
-}
-
-Gray16Image read_gray16(const std::string& path) {
-  std::string err;
-  Gray16Image out;
-  check(plugin().read_gray16(path, out, err), err);
-  return out;
 }
 
 }  // namespace tvr
