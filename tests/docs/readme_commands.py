@@ -76,9 +76,16 @@ def commands(lines, start):
                 yield n, column
 
 
+def run(argv, **kw):
+    """subprocess.run, or a result with exit 127 and a message when the program is not there."""
+    try:
+        return subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
+    except OSError as e:
+        return subprocess.CompletedProcess(argv, 127, "cannot run %s: %s (is it built?)" % (argv[0], e.strerror))
+
+
 def help_text(prog):
-    r = subprocess.run([aliases[prog], "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    return r.stdout
+    return run([aliases[prog], "--help"]).stdout
 
 
 passed, failed = 0, 0
@@ -130,7 +137,7 @@ for readme in readmes:
             for o in outs:
                 if os.path.exists(os.path.join(scratch, o)):
                     os.remove(os.path.join(scratch, o))
-            r = subprocess.run(argv, cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            r = run(argv, cwd=scratch)
             missing = [o for o in outs if not os.path.exists(os.path.join(scratch, o)) or
                        os.path.getsize(os.path.join(scratch, o)) == 0]
             ok = r.returncode == 0 and not missing
