@@ -12,6 +12,7 @@ tvr_skid.sv
 tvr_template_gen.sv
 tvr_ray_dispatch.sv
 tvr_brick_scan.sv
+tvr_brick_build.sv
 tvr_leap_traverser.sv
 tvr_addr_unit.sv
 tvr_div_pipe.sv

@@ -38,7 +38,7 @@ module tvr_addr_unit #(
   output logic [Lanes-1:0]          out_alive_o,
   output logic [Lanes*8-1:0]        out_voxels_o,
   // events
-  output logic [3:0]                evt_samples_o,
+  output logic [$clog2(Lanes+1)-1:0] evt_samples_o,   // voxel requests this cycle, 0..P
   output logic                      evt_stall_req_o,
   output logic                      evt_stall_rsp_o
 );
@@ -200,7 +200,7 @@ module tvr_addr_unit #(
   // ---------------------------------------------------------------- events
   always_comb begin
     evt_samples_o = '0;
-    for (int unsigned p = 0; p < Lanes; p++) evt_samples_o = evt_samples_o + 4'(fire[p]);
+    for (int unsigned p = 0; p < Lanes; p++) evt_samples_o = evt_samples_o + $bits(evt_samples_o)'(fire[p]);
   end
   assign evt_stall_req_o = in_valid_i && !in_ready_o;
   assign evt_stall_rsp_o = meta_valid && head_sample && !have_all;

@@ -13,7 +13,8 @@
 //     after the last configuration write, so it sees them all).
 //   - CTRL.START (bit 0) and CTRL.SCAN (bit 1) become one-cycle pulses when not BUSY.
 //   - LUT_DATA drives lut_wr_o for one cycle with the LUT_ADDR table/index, then index + 1.
-//   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value clears BRICKS_VALID.
+//   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value, and any volume write
+//     (vol_wr_i), clear BRICKS_VALID; scan_done_i (a brick map built) sets it.
 //   - Counters clear at START and count while frame_i is high.
 //   PARAMS: 3:0 Lanes, 7:4 BrickLog2, 17:8 MaxBpW-1, 27:18 MaxBpH-1, 31:28 MaxDimLog2.
 //   FEATURES: 0 HasShade, 1 HasSlice, 2 HasLeap, 3 HasBilinear, 4 HasEventCounters,
@@ -67,9 +68,10 @@ module tvr_csr #(
   input  logic        frame_i,         // a frame is running (START to DONE): counters count
   input  logic        frame_end_i,     // pulse: the frame ended (sets DONE)
   input  logic [7:0]  frame_err_i,     // with frame_end_i: 0 or the error code
-  input  logic        scan_done_i,     // pulse: the brick map is built
+  input  logic        scan_done_i,     // pulse: the brick map is built (a clean scan or volume load)
+  input  logic        vol_wr_i,        // a volume write: the brick map is stale until rebuilt
   // counter events, one cycle each
-  input  logic [3:0]  evt_samples_i,
+  input  logic [$clog2(Lanes+1)-1:0] evt_samples_i,  // 0..P voxel reads this cycle
   input  logic        evt_leap_i,
   input  logic [8:0]  evt_leap_steps_i,
   input  logic        evt_early_term_i,
@@ -492,7 +494,8 @@ module tvr_csr #(
   end
   assign irq_o = done_q;
 
-  // BRICKS_VALID: set by a finished scan, cleared by a scan and by a changed volume geometry.
+  // BRICKS_VALID: set when the brick map is built, cleared by a scan, a volume write and a
+  // changed volume geometry.
   logic bricks_valid_q;
   if (HasLeap) begin : g_bricks
     // The write changes register addr: a strobed byte differs from its stored bits.
@@ -505,13 +508,13 @@ module tvr_csr #(
                                    changes(tvr_pkg::RegVolSz));
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) bricks_valid_q <= 1'b0;
-      else if (vol_change || scan_q) bricks_valid_q <= 1'b0;
+      else if (vol_change || scan_q || vol_wr_i) bricks_valid_q <= 1'b0;
       else if (scan_done_i) bricks_valid_q <= 1'b1;
     end
   end else begin : g_no_bricks
     assign bricks_valid_q = 1'b0;
     logic unused_scan_done;
-    assign unused_scan_done = scan_done_i;
+    assign unused_scan_done = ^{scan_done_i, vol_wr_i};
   end
   assign bricks_valid_o = bricks_valid_q;
 

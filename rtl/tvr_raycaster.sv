@@ -1,7 +1,9 @@
 // tvr_raycaster: the ray-casting datapath, from a frame configuration to base-plane pixels:
 //   tvr_template_gen -> tvr_ray_dispatch -> tvr_leap_traverser -> tvr_addr_unit (P memory
 //   banks) -> tvr_compositor, plus tvr_brick_scan, which shares the address unit and the
-//   memory ports to build the brick map (scan_i). start_i runs the template generator and the
+//   memory ports to build the brick map (scan_i), and tvr_brick_build, which builds the same map
+//   from the volume writes as they arrive (vol_wr_*; bricks_built_o when a load in order has
+//   rewritten every brick, or a scan ended with no volume write during it). start_i runs the template generator and the
 //   prefix-count build (about Nk + 257 cycles), then the bundles; done_o follows the last
 //   pixel. Scan and frame never overlap. HasLeap = 0 builds no brick scan and no brick map
 //   (the traverser walks every step, as MODE.leap = 0): scan_i is answered by scan_done_o in the
@@ -22,6 +24,12 @@ module tvr_raycaster #(
   input  tvr_pkg::lut_wr_t lut_wr_i,
   input  logic scan_i,
   output logic scan_done_o,
+  output logic bricks_built_o,   // pulse: the brick map is the volume's (a clean scan or load)
+  // volume writes, observed (the memory is written outside the core)
+  input  logic                vol_wr_valid_i,
+  input  logic [MemAddrW-1:0] vol_wr_addr_i,
+  input  logic [Lanes-1:0]    vol_wr_be_i,
+  input  logic [Lanes*8-1:0]  vol_wr_data_i,
   input  logic start_i,
   output logic done_o,
   output logic [Lanes-1:0]          mc_req_valid_o,
@@ -32,7 +40,7 @@ module tvr_raycaster #(
   output logic                      bp_valid_o,
   input  logic                      bp_ready_i,
   output tvr_pkg::bp_pixel_t        bp_pixel_o,
-  output logic [3:0] evt_samples_o,
+  output logic [$clog2(Lanes+1)-1:0] evt_samples_o,
   output logic       evt_leap_o,
   output logic [8:0] evt_leap_steps_o,
   output logic       evt_early_term_o,
@@ -172,7 +180,7 @@ module tvr_raycaster #(
   tvr_pkg::ray_beat_t au_out_beat;
   logic [Lanes-1:0]   au_out_mask, au_out_alive;
   logic [Lanes*8-1:0] au_out_voxels;
-  logic [3:0]         au_samples;
+  logic [$clog2(Lanes+1)-1:0] au_samples;
   logic               au_stall_req, au_stall_rsp;
   logic               co_ready;
 
@@ -209,7 +217,7 @@ module tvr_raycaster #(
     .evt_stall_req_o (au_stall_req),
     .evt_stall_rsp_o (au_stall_rsp)
   );
-  assign evt_samples_o   = scan_mode ? 4'd0 : au_samples;
+  assign evt_samples_o   = scan_mode ? '0 : au_samples;
   assign evt_stall_req_o = !scan_mode && au_stall_req;
   assign evt_stall_rsp_o = !scan_mode && au_stall_rsp;
 
@@ -221,6 +229,10 @@ module tvr_raycaster #(
       else if (scan_done_o) scan_mode_q <= 1'b0;
     end
     assign scan_mode = scan_mode_q;
+
+    logic               sc_bm_we, bb_bm_we, bb_built, scan_clean_q;
+    logic [BmAddrW-1:0] sc_bm_addr, bb_bm_addr;
+    logic [15:0]        sc_bm_data, bb_bm_data;
 
     tvr_brick_scan #(
       .Lanes(Lanes), .BrickLog2(BrickLog2), .MaxDimLog2(MaxDimLog2)
@@ -238,10 +250,36 @@ module tvr_raycaster #(
       .in_beat_i   (au_out_beat),
       .in_mask_i   (au_out_mask),
       .in_voxels_i (au_out_voxels),
-      .bm_we_o     (bm_we),
-      .bm_addr_o   (bm_addr),
-      .bm_data_o   (bm_data)
+      .bm_we_o     (sc_bm_we),
+      .bm_addr_o   (sc_bm_addr),
+      .bm_data_o   (sc_bm_data)
     );
+
+    tvr_brick_build #(
+      .Lanes(Lanes), .BrickLog2(BrickLog2), .MaxDimLog2(MaxDimLog2), .MemAddrW(MemAddrW)
+    ) u_brick_build (
+      .clk_i, .rst_ni, .cfg_i,
+      .wr_valid_i (vol_wr_valid_i),
+      .wr_addr_i  (vol_wr_addr_i),
+      .wr_be_i    (vol_wr_be_i),
+      .wr_data_i  (vol_wr_data_i),
+      .bm_we_o    (bb_bm_we),
+      .bm_addr_o  (bb_bm_addr),
+      .bm_data_o  (bb_bm_data),
+      .built_o    (bb_built)
+    );
+
+    // The writes win a collision: a volume write during a scan leaves its result unclean.
+    assign bm_we   = bb_bm_we || sc_bm_we;
+    assign bm_addr = bb_bm_we ? bb_bm_addr : sc_bm_addr;
+    assign bm_data = bb_bm_we ? bb_bm_data : sc_bm_data;
+
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) scan_clean_q <= 1'b0;
+      else if (scan_i) scan_clean_q <= !vol_wr_valid_i;
+      else if (vol_wr_valid_i) scan_clean_q <= 1'b0;
+    end
+    assign bricks_built_o = bb_built || (scan_done_o && scan_clean_q && !vol_wr_valid_i);
   end else begin : g_no_leap
     // No brick map to build: a scan request is done in the next cycle.
     always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -257,6 +295,9 @@ module tvr_raycaster #(
     assign bm_we       = 1'b0;
     assign bm_addr     = '0;
     assign bm_data     = '0;
+    assign bricks_built_o = 1'b0;
+    logic unused_vol_wr;
+    assign unused_vol_wr = ^{vol_wr_valid_i, vol_wr_addr_i, vol_wr_be_i, vol_wr_data_i};
   end
 
   // ---------------------------------------------------------------- compositor

@@ -5,8 +5,9 @@
 //     OP = slice               -> tvr_slice -> pixel stream
 //     render, leap, no bricks  -> tvr_raycaster brick scan first, then the render below
 //     render                   -> tvr_raycaster -> tvr_shade -> tvr_warp -> pixel stream
-//   DONE when the last pixel of the frame has been accepted on the stream. CTRL.SCAN alone
-//   rebuilds the brick map (BUSY, no DONE). Memory clients by priority: shade, raycaster, slice.
+//   DONE when the last pixel of the frame has been accepted on the stream. The brick map is
+//   built from the volume writes (vol_wr_*) as they arrive; CTRL.SCAN alone rebuilds it by
+//   reading the volume (BUSY, no DONE), for a memory written without showing the core. Memory clients by priority: shade, raycaster, slice.
 //   HasShade / HasSlice = 0 leave tvr_shade (base-plane pixels go straight to the warp) or
 //   tvr_slice out of the build; HasLeap = 0 leaves space leaping (brick map, brick scan) out
 //   of tvr_raycaster, HasBilinear = 0 the bilinear filter out of tvr_warp, HasComposite = 0
@@ -55,6 +56,12 @@ module tvr_top #(
   output logic [Lanes*MemAddrW-1:0] mem_req_addr_o,
   input  logic [Lanes-1:0]          mem_rsp_valid_i,
   input  logic [Lanes*8-1:0]        mem_rsp_data_i,
+  // volume writes, observed (whoever fills the volume memory shows the core its writes, which
+  // build the brick map; flat order word 0.. and banks 0.. inside a word: tvr_brick_build)
+  input  logic                      vol_wr_valid_i,
+  input  logic [MemAddrW-1:0]       vol_wr_addr_i,
+  input  logic [Lanes-1:0]          vol_wr_be_i,
+  input  logic [Lanes*8-1:0]        vol_wr_data_i,
   // pixel stream: tdata = {depth16, a, b, g, r}, tuser = first pixel, tlast = end of line
   output logic        px_tvalid_o,
   input  logic        px_tready_i,
@@ -63,6 +70,19 @@ module tvr_top #(
   output logic        px_tlast_o,
   output logic        irq_o
 );
+
+  // Parameters the datapath cannot serve, refused at elaboration: P must be a power of two
+  // (banks by x mod P), fit PARAMS[3:0], and not exceed the brick edge (the P voxels of one
+  // beat along x, and of one volume word, lie in one brick).
+  if ((Lanes & (Lanes - 1)) != 0 || Lanes == 0 || Lanes > 15) begin : g_bad_lanes
+    $error("tvr_top: Lanes must be 1, 2, 4 or 8");
+  end
+  if (Lanes > (1 << BrickLog2)) begin : g_bad_brick
+    $error("tvr_top: Lanes must not exceed the brick edge 2^BrickLog2");
+  end
+  if (MaxDimLog2 > 8 || MaxDimLog2 <= BrickLog2) begin : g_bad_dims
+    $error("tvr_top: MaxDimLog2 must be above BrickLog2 and at most 8 (VOL_DIMS fields)");
+  end
 
   localparam int unsigned Clients  = 3;
   localparam int unsigned ClShade  = 0;
@@ -75,9 +95,9 @@ module tvr_top #(
   tvr_pkg::lut_wr_t lut_wr;
   logic       csr_start, csr_scan, bricks_valid;
   logic [7:0] cfg_err;
-  logic       busy, frame, frame_end, scan_done;
+  logic       busy, frame, frame_end, scan_done, bricks_built;
   logic [7:0] frame_err;
-  logic [3:0] evt_samples;
+  logic [$clog2(Lanes+1)-1:0] evt_samples;
   logic       evt_leap, evt_early_term, evt_bundle, evt_stall_req, evt_stall_rsp;
   logic [8:0] evt_leap_steps;
 
@@ -111,7 +131,8 @@ module tvr_top #(
     .frame_i         (frame),
     .frame_end_i     (frame_end),
     .frame_err_i     (frame_err),
-    .scan_done_i     (scan_done),
+    .scan_done_i     (bricks_built),
+    .vol_wr_i        (vol_wr_valid_i),
     .evt_samples_i   (evt_samples),
     .evt_leap_i      (evt_leap),
     .evt_leap_steps_i(evt_leap_steps),
@@ -276,6 +297,11 @@ module tvr_top #(
     .lut_wr_i        (lut_wr),
     .scan_i          (rc_scan_q),
     .scan_done_o     (scan_done),
+    .bricks_built_o  (bricks_built),
+    .vol_wr_valid_i,
+    .vol_wr_addr_i,
+    .vol_wr_be_i,
+    .vol_wr_data_i,
     .start_i         (render_start_q),
     .done_o          (rc_done),
     .mc_req_valid_o  (cl_req_valid[ClRay*Lanes +: Lanes]),

@@ -4,15 +4,19 @@
 #      --frames), the fast path and the stage model; a whole tvr process's wall time (--help, a
 #      small render with and without --stats); then tvr beside VolPack (bench/volpack_bench),
 #      BENCH_REPS rounds (default 5) of both interleaved, as a Markdown table of medians;
-#   2. RTL: cycles per frame and samples per cycle from simulation (tvr-sim, tvr-sim-p1),
-#      engine and brain, P = 1 and 4, leaping on and off; simulation speed in cycles/s;
-#   3. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
+#   2. RTL: cycles per frame and samples per cycle from simulation (tvr-sim, tvr-sim-p1,
+#      tvr-sim-p8), engine and brain, P = 1, 4 and 8, leaping on and off; simulation speed in
+#      cycles/s;
+#   3. RTL samples per cycle against memory latency (engine, P = 4, first hit and MIP);
+#   4. the engine's three benchmark frames at 512x512 (F1 composite + Phong, F2 first hit +
+#      Phong + smoothing, F3 MIP) at P = 4 with memory latency 0 and 200 and at P = 8 with
+#      latency 0, and the bound of each (the stall counters);
+#   5. the iCE40 board's reduced core (tvr-sim-lite): the engine CT downsampled by 12, every
 #      projection it has (no compositing), 32x32, nearest warp, no leaping (it has no sample
-#      counter: cycles only).
-#   4. RTL samples per cycle against memory latency (engine, P = 4, first hit and MIP);
-#   5. the charts (scripts/bench_plots.py, Debian's matplotlib): BUILD/bench/*.png.
+#      counter: cycles only);
+#   6. the charts (scripts/bench_plots.py, Debian's matplotlib): BUILD/bench/*.png.
 # Writes BUILD/bench/software.txt, BUILD/bench/volpack.txt, BUILD/bench/rtl.txt (and rtl.csv,
-# every counter), BUILD/bench/latency.txt, BUILD/bench/lite.txt and
+# every counter), BUILD/bench/latency.txt, BUILD/bench/frames.txt, BUILD/bench/lite.txt and
 # BUILD/bench/cycles.txt (the engine frames' cycles, read by make synth for frames per second:
 # "engine" for the full core, "engine/12" for the reduced one).
 #   scripts/bench.sh [BUILD_DIR]      BENCH_QUICK=1: the RTL table for the engine only;
@@ -38,6 +42,9 @@ mode_args() {  # name -> tvr flags
     mip) echo "--mode mip" ;;
     minip) echo "--mode minip" ;;
     composite) echo "--mode composite --tf ct-bone" ;;
+    F1) echo "--mode composite --tf ct-bone --shading phong" ;;
+    F2) echo "--mode firsthit --threshold 80 --shading phong --smooth 3,30" ;;
+    F3) echo "--mode mip" ;;
   esac
 }
 
@@ -153,7 +160,7 @@ echo "== RTL (tvr-sim), 256x256 viewport, memory latency 0 =="
 sim_row() {  # dataset file view-array-name mode P leap
   local name=$1 file=$2 mode=$4 p=$5 leap=$6
   local -n view=$3
-  local exe="$build/tb/tvr-sim"; [ "$p" = 1 ] && exe="$build/tb/tvr-sim-p1"
+  local exe="$build/tb/tvr-sim"; [ "$p" != 4 ] && exe="$build/tb/tvr-sim-p$p"
   local extra=(); [ "$leap" = off ] && extra=(--no-leap)
   local t0 t1 log
   t0=$(date +%s.%N)
@@ -192,7 +199,7 @@ echo "$csv_head" > "$dir/rtl.csv.new"
   for set in "${sets[@]}"; do
     if [ "$set" = engine ]; then f=$engine; v=view_engine; else f=$brain; v=view_brain; fi
     for m in firsthit-phong composite mip; do
-      for p in 4 1; do
+      for p in 4 8 1; do
         for leap in on off; do sim_row "$set" "$f" "$v" "$m" "$p" "$leap"; done
       done
     done
@@ -221,6 +228,30 @@ echo "$csv_head" > "$dir/latency.csv.new"
 mv "$dir/latency.csv.new" "$dir/latency.csv"
 
 echo
+echo "== RTL (tvr-sim, tvr-sim-p8), engine CT, 512x512, the benchmark frames F1-F3: cycles START to last pixel =="
+frame_row() {  # frame P latency
+  local f=$1 p=$2 lat=$3
+  local exe="$build/tb/tvr-sim"; [ "$p" != 4 ] && exe="$build/tb/tvr-sim-p$p"
+  local log
+  # shellcheck disable=SC2046
+  log=$("$exe" render "$engine" "${view_engine[@]}" --viewport 512x512 $(mode_args "$f") --lanes "$p" \
+          --mem-latency "$lat" --out "$tmp/f.png") || { echo "bench: tvr-sim failed:"; echo "$log"; exit 1; } >&2
+  field() { awk -v k="$1" '$1 == k {print $2}' <<<"$log"; }
+  printf "%-3s %2s %4s %10s %10s %8s %10s %10s %10s  %s\n" "$f" "$p" "$lat" "$(field cycles)" "$(field samples)" \
+    "$(field samples/cycle)" "$(field stall_req)" "$(field stall_rsp)" "$(field stall_out)" \
+    "$(grep -q PASS <<<"$log" && echo PASS || echo FAIL)"
+}
+{
+  printf "%-3s %2s %4s %10s %10s %8s %10s %10s %10s  %s\n" frame P lat cycles samples "smp/cyc" stall_req \
+    stall_rsp stall_out check
+  for f in F1 F2 F3; do
+    frame_row "$f" 4 0
+    frame_row "$f" 4 200
+    frame_row "$f" 8 0
+  done
+} | tee "$dir/frames.txt"
+
+echo
 echo "== RTL, the iCE40 board's core (tvr-sim-lite): engine CT / 12 (22x22x10), 32x32, nearest warp, no leaping =="
 {
   printf "%-10s %10s  %s\n" mode cycles check
@@ -243,4 +274,4 @@ echo
 echo "== charts =="
 /usr/bin/python3 "$root/scripts/bench_plots.py" "$dir" || echo "bench: no charts (scripts/setup-deps.sh installs python3-matplotlib)" >&2
 echo
-echo "bench: tables in $dir/software.txt, $dir/volpack.txt, $dir/rtl.txt, $dir/latency.txt and $dir/lite.txt (counters: rtl.csv, latency.csv); charts $dir/*.png; engine cycles for make synth in $dir/cycles.txt"
+echo "bench: tables in $dir/software.txt, $dir/volpack.txt, $dir/rtl.txt, $dir/latency.txt, $dir/frames.txt and $dir/lite.txt (counters: rtl.csv, latency.csv); charts $dir/*.png; engine cycles for make synth in $dir/cycles.txt"

@@ -241,6 +241,10 @@ def cmd_load(board, path, dims_arg):
     lanes = board_lanes(board)
     dims, data = read_volume(path, dims_arg)
     flat, sy, sz = flat_layout(dims, data, lanes)
+    # The geometry first: the core builds its brick map from the volume writes that follow.
+    board.write(REG_VOL_DIMS, (dims[0] - 1) | (dims[1] - 1) << 8 | (dims[2] - 1) << 16)
+    board.write(REG_VOL_SY, sy)
+    board.write(REG_VOL_SZ, sz)
     t0 = time.monotonic()
     board.load_flat(flat)
     print("tvr_host: loaded %s (%dx%dx%d, P=%d, %d bytes) in %.1f s" %

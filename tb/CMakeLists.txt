@@ -1,6 +1,7 @@
-# The Verilator testbench: tvr_top verilated three times (P = 4, P = 1 and the reduced core of
-# the iCE40 board; FST tracing), the frame runner libraries tvr_sim (sim.h) and tvr_sim_lite,
-# and the CLIs tvr-sim (P = 4), tvr-sim-p1 (P = 1) and tvr-sim-lite (the reduced core).
+# The Verilator testbench: tvr_top verilated four times (P = 4, P = 1, P = 8 and the reduced
+# core of the iCE40 board; FST tracing), the frame runner libraries tvr_sim (sim.h) and
+# tvr_sim_lite, and the CLIs tvr-sim (P = 4), tvr-sim-p1 (P = 1), tvr-sim-p8 (P = 8) and
+# tvr-sim-lite (the reduced core).
 # The core's files come from rtl/rtl.f, the waivers from rtl/tvr.vlt.
 
 file(STRINGS ${CMAKE_SOURCE_DIR}/rtl/rtl.f _tvr_rtl_lines)
@@ -30,13 +31,13 @@ set_property(GLOBAL PROPERTY TVR_SIM_AVAILABLE ON)
 set(TVR_MEM_ADDR_W 24)
 set(TVR_MAX_BP 512)
 
-add_library(tvr_sim STATIC sim.cpp sim_p4.cpp sim_p1.cpp mem_model.cpp sim_flags.cpp)
+add_library(tvr_sim STATIC sim.cpp sim_p4.cpp sim_p1.cpp sim_p8.cpp mem_model.cpp sim_flags.cpp)
 target_include_directories(tvr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvr_sim PUBLIC tvr_ref)
-target_compile_definitions(tvr_sim PUBLIC TVR_SIM_HAVE_P4 TVR_SIM_HAVE_P1 TVR_MEM_ADDR_W=${TVR_MEM_ADDR_W})
+target_compile_definitions(tvr_sim PUBLIC TVR_SIM_HAVE_P4 TVR_SIM_HAVE_P1 TVR_SIM_HAVE_P8 TVR_MEM_ADDR_W=${TVR_MEM_ADDR_W})
 target_compile_options(tvr_sim PRIVATE -Wno-unused-parameter)
 
-foreach(_p 4 1)
+foreach(_p 4 1 8)
   verilate(tvr_sim
     PREFIX Vtvr_top_p${_p}
     TOP_MODULE tvr_top
@@ -47,7 +48,7 @@ foreach(_p 4 1)
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 endforeach()
 
-foreach(_p 4 1)
+foreach(_p 4 1 8)
   if(_p EQUAL 4)
     set(_exe tvr-sim)
   else()

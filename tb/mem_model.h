@@ -28,6 +28,9 @@ class MemModel {
   MemModel(std::vector<std::vector<uint8_t>> banks, const MemOptions& options);
 
   int banks() const { return int(banks_.size()); }
+  // New contents (a volume reloaded between frames; nothing may be in flight).
+  void replace(std::vector<std::vector<uint8_t>> banks) { banks_ = std::move(banks); }
+  const std::vector<std::vector<uint8_t>>& contents() const { return banks_; }
   // Start of a cycle: draws this cycle's stalls.
   void begin_cycle(uint64_t cycle);
   // Ready per bank (bit p) for this cycle, given the banks that request.

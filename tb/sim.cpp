@@ -28,9 +28,12 @@ SimResult sim_frame(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const S
 #ifdef TVR_SIM_HAVE_P1
     case 1: return sim_frame_p1(cfg, vol, opt);
 #endif
+#ifdef TVR_SIM_HAVE_P8
+    case 8: return sim_frame_p8(cfg, vol, opt);
+#endif
     default:
       throw tvr::Error("--lanes " + std::to_string(cfg.lanes) + ": this testbench has no build of tvr_top for P = " +
-                       std::to_string(cfg.lanes) + " (tvr-sim is P = 4, tvr-sim-p1 is P = 1)");
+                       std::to_string(cfg.lanes) + " (tvr-sim is P = 4, tvr-sim-p1 is P = 1, tvr-sim-p8 is P = 8)");
   }
 }
 

@@ -1,7 +1,7 @@
 // The frame run through the RTL: programs tvr_top over AXI4-Lite from a FrameConfig, serves
 // its memory from the AddrUnit memory image, captures the pixel stream, reads the counters.
-// One function per build of tvr_top (P = 4: sim_frame_p4, P = 1: sim_frame_p1); sim_frame()
-// picks the one for cfg.lanes. Used by tvr-sim and by the image tests.
+// One function per build of tvr_top (P = 4: sim_frame_p4, P = 1: sim_frame_p1, P = 8:
+// sim_frame_p8); sim_frame() picks the one for cfg.lanes. Used by tvr-sim and by the image tests.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -22,7 +22,16 @@ struct SimOptions {
   uint64_t cycle_limit = 0;     // 0: derived from the frame size and the memory options
   std::string trace_path;       // FST trace when not empty
   uint64_t trace_start = 0, trace_cycles = 0;
-  bool scan_first = true;       // leaping render: CTRL.SCAN before START (else the core scans)
+  // Leaping render, a build with a brick map: the volume is written through vol_wr_* before
+  // START (the core builds its brick map from the writes); else CTRL.SCAN before START when
+  // scan_first, else the START scans by itself.
+  bool volume_writes = true;
+  bool scan_first = true;
+  // After the frame, each volume in turn replaces the memory's contents (written through
+  // vol_wr_* when volume_writes, else behind the core's back) and the frame runs again with no
+  // CTRL.SCAN: the core alone decides whether its brick map still holds. The result is the
+  // last frame's.
+  std::vector<tvr::Volume> reloads;
   std::vector<tvr::RegWrite> extra_writes;  // after the configuration, before START
   std::vector<uint32_t> read_back;          // registers read after the writes, before START
   bool progress = false;        // a progress line on stderr while the frame runs (for a terminal)
@@ -40,6 +49,7 @@ struct SimResult {
   uint32_t error_code = 0;      // STATUS[15:8]
   SimCounters counters;
   uint64_t scan_cycles = 0;     // CTRL.SCAN to BRICKS_VALID (scan_first)
+  uint64_t load_cycles = 0;     // the volume writes to BRICKS_VALID (volume_writes)
   uint64_t total_cycles = 0;    // since reset, with the register writes
   uint64_t cycle_limit = 0;
   uint64_t mem_requests = 0;
@@ -55,6 +65,7 @@ uint64_t default_cycle_limit(const tvr::FrameConfig& cfg, const SimOptions& opt)
 SimResult sim_frame(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 SimResult sim_frame_p4(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 SimResult sim_frame_p1(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
+SimResult sim_frame_p8(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 // The reduced build (P = 1, the iCE40 board's core; library tvr_sim_lite).
 SimResult sim_frame_lite(const tvr::FrameConfig& cfg, const tvr::Volume& vol, const SimOptions& opt);
 

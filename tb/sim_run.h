@@ -42,6 +42,8 @@ class SimRun {
     t.s_axil_wstrb = 0xF;
     t.mem_req_ready_i = 0;
     t.mem_rsp_valid_i = 0;
+    t.vol_wr_valid_i = 0;
+    t.vol_wr_be_i = 0;
     t.px_tready_i = 0;
     h_.reset();
     try {
@@ -53,31 +55,22 @@ class SimRun {
         r.read_back.push_back(axil_read(a, &slverr));
         r.read_back_slverr.push_back(slverr);
       }
-      if (cfg_.op == tvr::Op::Render && cfg_.leap && opt_.scan_first) scan();
-      const uint64_t start = h_.cycle();
-      axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlStart);
-      const size_t frame_pixels = size_t(cfg_.out_w) * cfg_.out_h;
-      while (!t.irq_o) {
-        if (opt_.progress && ((h_.cycle() - start) & 0x3FFFF) == 0)
-          std::fprintf(stderr, "\r  %.1f M cycles, %.1f M voxel reads, %zu of %zu pixels out (%.0f %%)\033[K",
-                       (h_.cycle() - start) / 1e6, mem_.requests() / 1e6, pixels_.size(), frame_pixels,
-                       100.0 * double(pixels_.size()) / double(frame_pixels));
-        if (h_.cycle() - start > limit_) {
-          fail("hang: no DONE within the cycle limit of " + std::to_string(limit_) + " cycles (override with --cycle-limit)");
-          break;
-        }
-        cycle();
+      const bool leaping = cfg_.op == tvr::Op::Render && cfg_.leap && (features_ & tvr::reg::kFeatureLeap);
+      if (leaping && opt_.volume_writes && cfg_.validate().empty()) write_volume();
+      else if (leaping && opt_.scan_first) scan();
+      frame(r);
+      for (const tvr::Volume& v : opt_.reloads) {
+        if (!failure_.empty()) break;
+        mem_.replace(memory_image(cfg_, v));
+        if (leaping && opt_.volume_writes && cfg_.validate().empty()) write_volume();
+        pixels_.clear();
+        frame(r);
       }
-      if (opt_.progress) std::fprintf(stderr, "\r\033[K");
-      for (int i = 0; i < 4; ++i) cycle();  // a pixel after DONE would be an error
-      r.status = axil_read(tvr::reg::kStatus);
-      r.error_code = tvr::reg::status_error_code(r.status);
-      uint64_t* c = &r.counters.cycles;
-      for (uint32_t a = tvr::reg::kCntCycles, i = 0; a <= tvr::reg::kCntPixels; a += 4, ++i) c[i] = axil_read(a);
     } catch (const tvr::Error& e) {
       fail(e.what());
     }
     r.scan_cycles = scan_cycles_;
+    r.load_cycles = load_cycles_;
     r.total_cycles = h_.cycle();
     r.mem_requests = mem_.requests();
     r.mem_max_in_flight = mem_.max_in_flight();
@@ -98,6 +91,53 @@ class SimRun {
   }
 
  private:
+  // START, the pixel stream until DONE, STATUS and the counters.
+  void frame(SimResult& r) {
+    auto& t = h_.top();
+    const uint64_t start = h_.cycle();
+    axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+    const size_t frame_pixels = size_t(cfg_.out_w) * cfg_.out_h;
+    while (!t.irq_o) {
+      if (opt_.progress && ((h_.cycle() - start) & 0x3FFFF) == 0)
+        std::fprintf(stderr, "\r  %.1f M cycles, %.1f M voxel reads, %zu of %zu pixels out (%.0f %%)\033[K",
+                     (h_.cycle() - start) / 1e6, mem_.requests() / 1e6, pixels_.size(), frame_pixels,
+                     100.0 * double(pixels_.size()) / double(frame_pixels));
+      if (h_.cycle() - start > limit_) {
+        fail("hang: no DONE within the cycle limit of " + std::to_string(limit_) + " cycles (override with --cycle-limit)");
+        break;
+      }
+      cycle();
+    }
+    if (opt_.progress) std::fprintf(stderr, "\r\033[K");
+    for (int i = 0; i < 4; ++i) cycle();  // a pixel after DONE would be an error
+    r.status = axil_read(tvr::reg::kStatus);
+    r.error_code = tvr::reg::status_error_code(r.status);
+    uint64_t* c = &r.counters.cycles;
+    for (uint32_t a = tvr::reg::kCntCycles, i = 0; a <= tvr::reg::kCntPixels; a += 4, ++i) c[i] = axil_read(a);
+  }
+
+  // The volume written in flat order, one word (P banks) per cycle, as whoever fills the
+  // memory shows the core its writes; then BRICKS_VALID must follow within a few cycles.
+  void write_volume() {
+    auto& t = h_.top();
+    const uint64_t t0 = h_.cycle();
+    const auto& banks = mem_.contents();
+    const uint64_t words = uint64_t(cfg_.stride_z) * cfg_.dims[2];  // a valid configuration's
+    for (uint64_t w = 0; w < words; ++w) {
+      t.vol_wr_valid_i = 1;
+      t.vol_wr_addr_i = uint32_t(w);
+      t.vol_wr_be_i = (1u << Lanes) - 1;
+      for (int p = 0; p < Lanes; ++p) set_bits(t.vol_wr_data_i, p * 8, 8, w < banks[p].size() ? banks[p][w] : 0);
+      cycle();
+    }
+    t.vol_wr_valid_i = 0;
+    for (int i = 0; i < 8; ++i) cycle();
+    const uint32_t s = axil_read(tvr::reg::kStatus);
+    if (!(s & tvr::reg::kStatusBricksValid))
+      throw tvr::Error("volume writes: BRICKS_VALID is not set after the whole volume was written (STATUS " + hex(s) + ")");
+    load_cycles_ = h_.cycle() - t0;
+  }
+
   void fail(const std::string& what) {
     if (failure_.empty()) failure_ = what + " (cycle " + std::to_string(h_.cycle()) + ")";
   }
@@ -213,6 +253,7 @@ class SimRun {
     const uint32_t params = axil_read(tvr::reg::kParams);
     if ((params & 0xF) != uint32_t(Lanes))
       throw tvr::Error("PARAMS says P = " + std::to_string(params & 0xF) + ", the testbench was built for " + std::to_string(Lanes));
+    features_ = axil_read(tvr::reg::kFeatures);
   }
 
   void scan() {
@@ -251,7 +292,8 @@ class SimRun {
   std::vector<uint64_t> pixels_;
   bool aw_fire_ = false, w_fire_ = false, b_fire_ = false, ar_fire_ = false, r_fire_ = false;
   uint32_t bresp_ = 0, rresp_ = 0, rdata_ = 0;
-  uint64_t scan_cycles_ = 0;
+  uint64_t scan_cycles_ = 0, load_cycles_ = 0;
+  uint32_t features_ = 0;
   std::string failure_;
 };
 

@@ -27,7 +27,7 @@ namespace {
 #ifdef TVR_SIM_LITE
 const char* kProgram = "tvr-sim-lite";
 #else
-const char* kProgram = TVR_SIM_LANES == 4 ? "tvr-sim" : "tvr-sim-p1";
+const char* kProgram = TVR_SIM_LANES == 4 ? "tvr-sim" : TVR_SIM_LANES == 8 ? "tvr-sim-p8" : "tvr-sim-p1";
 #endif
 
 std::string stem_of(const std::string& out) {
@@ -74,6 +74,9 @@ void print_counters(const tvr_tb::SimResult& r, const tvr::FrameStats& ref, bool
   row("pixels", c.pixels, -1);
   std::printf("samples/cycle    %12.3f\n", c.cycles ? double(c.samples) / double(c.cycles) : 0.0);
   if (r.scan_cycles) std::printf("brick scan       %12llu cycles (before START)\n", (unsigned long long)r.scan_cycles);
+  if (r.load_cycles)
+    std::printf("volume writes    %12llu cycles (before START; the brick map built from them)\n",
+                (unsigned long long)r.load_cycles);
   std::printf("memory           %12llu requests, at most %zu in flight per bank\n",
               (unsigned long long)r.mem_requests, r.mem_max_in_flight);
 }
@@ -116,7 +119,7 @@ int run(int argc, char** argv) {
   }
   if (o.render.lanes != TVR_SIM_LANES)
     throw tvr::UsageError("--lanes " + std::to_string(o.render.lanes) + ": " + kProgram + " is built for P = " +
-                          std::to_string(TVR_SIM_LANES) + (TVR_SIM_LANES == 4 ? " (use tvr-sim-p1 for P = 1)" : " (use tvr-sim for P = 4)"));
+                          std::to_string(TVR_SIM_LANES) + " (tvr-sim is P = 4, tvr-sim-p1 P = 1, tvr-sim-p8 P = 8)");
   const tvr::Volume vol = tvr::load_source(o);
   const tvr::FrameConfig cfg = tvr::make_config(o, vol);
   if (cfg.lanes != TVR_SIM_LANES)

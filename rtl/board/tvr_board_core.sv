@@ -80,6 +80,18 @@ module tvr_board_core #(
     .wr_valid_i(vol_wr_valid), .wr_index_i(vol_wr_index), .wr_data_i(vol_wr_data)
   );
 
+  // The core sees every volume write (flat index F: bank F mod P, word F div P) and builds its
+  // brick map from them.
+  localparam int unsigned LanesLog2 = $clog2(Lanes);
+  logic [MemAddrW-1:0] core_wr_addr;
+  logic [Lanes-1:0]    core_wr_be;
+  assign core_wr_addr = MemAddrW'(vol_wr_index >> LanesLog2);
+  if (Lanes > 1) begin : g_wr_be
+    assign core_wr_be = Lanes'(1) << vol_wr_index[LanesLog2-1:0];
+  end else begin : g_wr_be1
+    assign core_wr_be = 1'b1;
+  end
+
   tvr_top #(
     .Lanes(Lanes), .BrickLog2(BrickLog2), .MemAddrW(MemAddrW), .MaxBpW(MaxBpW),
     .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .MaxDimLog2(MaxDimLog2),
@@ -94,6 +106,8 @@ module tvr_board_core #(
     .s_axil_rdata(rdata), .s_axil_rresp(rresp), .s_axil_rvalid(rvalid), .s_axil_rready(rready),
     .mem_req_valid_o(mem_req_valid), .mem_req_ready_i(mem_req_ready),
     .mem_req_addr_o(mem_req_addr), .mem_rsp_valid_i(mem_rsp_valid), .mem_rsp_data_i(mem_rsp_data),
+    .vol_wr_valid_i(vol_wr_valid), .vol_wr_addr_i(core_wr_addr), .vol_wr_be_i(core_wr_be),
+    .vol_wr_data_i({Lanes{vol_wr_data}}),
     .px_tvalid_o(px_tvalid), .px_tready_i(px_tready), .px_tdata_o(px_tdata),
     .px_tuser_o(px_tuser), .px_tlast_o(px_tlast),
     .irq_o

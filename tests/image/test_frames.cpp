@@ -1,6 +1,6 @@
 // Whole frames through the RTL (tvr_top, tb/sim.h) against the reference, pixel for pixel:
 // every mode, shading, views along every axis both ways, oblique views and a roll, slices,
-// P = 1 and 4, memory latency/stalls/bandwidth and stream back-pressure; leaping and wider
+// P = 1, 4 and 8, memory latency/stalls/bandwidth and stream back-pressure; leaping and wider
 // bundles give identical images in fewer cycles. Small phantoms; the real volumes are [slow].
 #include <cstdio>
 #include <fstream>
@@ -68,17 +68,40 @@ TEST_CASE("frame: slices nearest and trilinear", "[image]") {
   SECTION("oblique trilinear") { run_frame(with(s, {"--axes", "1,0.5,0,0,0.4,1", "--trilinear"})); }
 }
 
-TEST_CASE("frame: P = 1 gives the P = 4 image in more cycles", "[image]") {
-  for (const char* mode : {"firsthit", "average", "composite"}) {
+TEST_CASE("frame: P = 1, 4 and 8 give one image, wider bundles in fewer cycles", "[image]") {
+  for (const char* mode : {"firsthit", "average", "mip", "minip", "composite"}) {
     SECTION(mode) {
       const auto args = with({"render", "--phantom", "shepp-logan:24", "--viewport", "32x32", "--mode", mode,
                               "--azimuth", "25", "--elevation", "15"},
                              {});
       const FrameRun p4 = run_frame(with(args, {"--lanes", "4"}));
       const FrameRun p1 = run_frame(with(args, {"--lanes", "1"}));
+      const FrameRun p8 = run_frame(with(args, {"--lanes", "8"}));
       CHECK(tvr_tb::count_differences(p1.rtl.image, p4.rtl.image) == 0);
+      CHECK(tvr_tb::count_differences(p8.rtl.image, p4.rtl.image) == 0);
       CHECK(p4.rtl.counters.cycles < p1.rtl.counters.cycles);
+      CHECK(p8.rtl.counters.cycles < p1.rtl.counters.cycles);
     }
+  }
+}
+
+TEST_CASE("frame: P = 8, every mode with shading, slices", "[image]") {
+  auto p8 = [](std::vector<std::string> args) {
+    args[6] = "8";  // --lanes 8
+    return args;
+  };
+  for (const char* mode : {"firsthit", "average", "mip", "minip", "composite"}) {
+    SECTION(mode) { run_frame(p8(render({"--mode", mode, "--azimuth", "-35", "--elevation", "20"}))); }
+  }
+  SECTION("firsthit phong, smoothing 3") {
+    run_frame(p8(render({"--mode", "firsthit", "--shading", "phong", "--smooth", "3,30", "--azimuth", "50"})));
+  }
+  SECTION("gradient normals") {
+    run_frame(p8(render({"--mode", "firsthit", "--shading", "phong", "--normals", "gradient", "--elevation", "-30"})));
+  }
+  SECTION("slice trilinear") {
+    run_frame({"slice", "--phantom", "shepp-logan:24", "--viewport", "24x24", "--lanes", "8", "--axes",
+               "1,0.5,0,0,0.4,1", "--trilinear"});
   }
 }
 
@@ -118,6 +141,14 @@ TEST_CASE("frame: long random memory latency, stalls, bandwidth and back-pressur
     run_frame({"slice", "--phantom", "shepp-logan:24", "--viewport", "24x24", "--lanes", "4", "--preset", "axial",
                "--trilinear"},
               slow);
+  }
+  SECTION("composite and mip, P = 8") {
+    auto args = render({"--mode", "composite", "--azimuth", "120", "--elevation", "-10"});
+    args[6] = "8";  // --lanes 8
+    run_frame(args, slow);
+    args = render({"--mode", "mip", "--vpn", "0.2,1,0.4", "--vup", "0,0,1"});
+    args[6] = "8";
+    run_frame(args, slow);
   }
   SECTION("bandwidth 1 request per cycle") {
     tvr_tb::SimOptions bw;

@@ -81,6 +81,7 @@ RaycastRun run_raycaster(Dut& dut, const tvr::FrameConfig& cfg, const tvr::Volum
   dut.lut_wr_i = 0;
   dut.mc_req_ready_i = 0;
   dut.mc_rsp_valid_i = 0;
+  dut.vol_wr_valid_i = 0;  // the brick map comes from the scan here
   pack_cfg(dut.cfg_i, cfg);
   reset(dut, tick);
   for (uint32_t i = 0; i < tvr::kTfLutSize; ++i) {

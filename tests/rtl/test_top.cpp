@@ -62,7 +62,7 @@ TEST_CASE("top: a bad register value ends the frame at once with its error code"
       REQUIRE_FALSE(cfg.validate().empty());
       CHECK(tvr::config_error_code(cfg) == bc.code);
       tvr_tb::SimOptions opt;
-      opt.scan_first = false;  // the START itself must fail
+      opt.volume_writes = opt.scan_first = false;  // the START itself must fail
       const tvr_tb::SimResult res = tvr_tb::sim_frame(cfg, vol, opt);
       CHECK(res.failure == "");
       CHECK(res.error_code == bc.code);
@@ -98,6 +98,7 @@ TEST_CASE("top: a leaping render without bricks scans first by itself", "[rtl]")
   cfg.mode = tvr::Mode::Mip;
   REQUIRE(cfg.leap);
   tvr_tb::SimOptions host_scan, core_scan;
+  host_scan.volume_writes = core_scan.volume_writes = false;
   core_scan.scan_first = false;
   const tvr_tb::SimResult a = tvr_tb::sim_frame(cfg, vol, host_scan);
   const tvr_tb::SimResult b = tvr_tb::sim_frame(cfg, vol, core_scan);
@@ -173,4 +174,84 @@ TEST_CASE("compare: the first differing pixel, the count and the diff image", "[
   CHECK(diff.rgba[0] == tvr::pack_rgba(0, 0, 0, 255));
   CHECK(diff.rgba[4] == tvr::pack_rgba(80, 80, 80, 255));
   CHECK(diff.rgba[5] == tvr::pack_rgba(255, 0, 255, 255));
+}
+
+namespace {
+// Two volumes of one size (21 x 18 x 13: nx not a multiple of P, partial bricks): `a` holds a
+// small block of 200 in one corner, `b` a ball of 240 in the opposite one, where `a` is empty.
+// A brick map left from `a` calls b's ball empty for first hit and MIP.
+tvr::Volume reload_volume(bool second) {
+  tvr::Volume v;
+  v.dims = {21, 18, 13};
+  v.name = second ? "ball" : "block";
+  v.data.assign(v.size(), 0);
+  for (int z = 0; z < v.nz(); ++z)
+    for (int y = 0; y < v.ny(); ++y)
+      for (int x = 0; x < v.nx(); ++x) {
+        uint8_t& d = v.data[size_t(x) + size_t(v.nx()) * (size_t(y) + size_t(v.ny()) * z)];
+        if (!second) d = (x < 5 && y < 5 && z < 4) ? 200 : 0;
+        else d = ((x - 15) * (x - 15) + (y - 12) * (y - 12) + (z - 8) * (z - 8) <= 16) ? uint8_t(240 - x) : 0;
+      }
+  return v;
+}
+}  // namespace
+
+TEST_CASE("top: a volume reloaded with the same size gets a new brick map (no stale leaps)", "[rtl]") {
+  const tvr::Volume a = reload_volume(false), b = reload_volume(true);
+  for (uint32_t lanes : {4u, 8u, 1u}) {
+    for (tvr::Mode mode : {tvr::Mode::FirstHit, tvr::Mode::Mip, tvr::Mode::Composite}) {
+      tvr::View view;
+      view.viewport_w = view.viewport_h = 24;
+      view.vpn = {0.3, 0.2, 1.0};
+      tvr::RenderOptions ro;
+      ro.lanes = lanes;
+      ro.mode = mode;
+      ro.threshold = 100;
+      const tvr::FrameConfig cfg = tvr::make_frame_config(a, view, ro);
+      REQUIRE(cfg.leap);
+      REQUIRE(tvr::make_frame_config(b, view, ro).stride_z == cfg.stride_z);
+      INFO("P = " << lanes << ", mode " << int(mode));
+      const tvr::FrameResult ref_b = tvr::render_frame(cfg, b, 1);
+      // Written through the core's volume-write port: the map follows the writes.
+      tvr_tb::SimOptions opt;
+      opt.reloads = {b};
+      const tvr_tb::SimResult res = tvr_tb::sim_frame(cfg, a, opt);
+      REQUIRE(res.failure == "");
+      REQUIRE(res.error_code == 0);
+      CHECK(res.load_cycles > 0);
+      CHECK(res.counters.leaps > 0);
+      CHECK(tvr_tb::count_differences(res.image, ref_b.image) == 0);
+      // The same reload behind the core's back leaves the old map: the case is one that a stale
+      // map gets wrong (for first hit and MIP; composite with this TF leaps nothing wrong).
+      if (mode != tvr::Mode::Composite) {
+        tvr_tb::SimOptions hidden = opt;
+        hidden.volume_writes = false;
+        hidden.scan_first = true;
+        const tvr_tb::SimResult stale = tvr_tb::sim_frame(cfg, a, hidden);
+        REQUIRE(stale.failure == "");
+        CHECK(tvr_tb::count_differences(stale.image, ref_b.image) > 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("top: the brick map from the volume writes equals the scan's (same image, leaps and cycles)", "[rtl]") {
+  const tvr::Volume vol = tvr::make_phantom("shepp-logan:24");
+  for (uint32_t lanes : {4u, 8u}) {
+    tvr::FrameConfig cfg = small_config(vol, lanes);
+    cfg.mode = tvr::Mode::Mip;
+    tvr_tb::SimOptions writes, scan;
+    scan.volume_writes = false;
+    const tvr_tb::SimResult w = tvr_tb::sim_frame(cfg, vol, writes);
+    const tvr_tb::SimResult s = tvr_tb::sim_frame(cfg, vol, scan);
+    REQUIRE(w.failure == "");
+    REQUIRE(s.failure == "");
+    CHECK(w.scan_cycles == 0);
+    CHECK(w.load_cycles > 0);
+    CHECK(s.scan_cycles > 0);
+    CHECK(w.counters.leaps == s.counters.leaps);
+    CHECK(w.counters.samples == s.counters.samples);
+    CHECK(w.counters.cycles == s.counters.cycles);
+    CHECK(tvr_tb::count_differences(w.image, tvr::render_frame(cfg, vol, 1).image) == 0);
+  }
 }

@@ -103,7 +103,7 @@ TEST_CASE("top lite: shading, compositing, a slice, leaping or the bilinear warp
     REQUIRE(tvr::config_error_code(f.cfg) == 0);  // the full core renders it
     CHECK(tvr::config_error_code(f.cfg, kMaxBp, kMaxBp, kMaxDim, kFeatures) == tvr::reg::kErrFeature);
     tvr_tb::SimOptions opt;
-    opt.scan_first = false;
+    opt.volume_writes = opt.scan_first = false;
     const tvr_tb::SimResult r = tvr_tb::sim_frame_lite(f.cfg, f.vol, opt);
     CHECK(r.failure == "");
     CHECK(r.error_code == tvr::reg::kErrFeature);

@@ -12,7 +12,7 @@ set(TVR_RAYCAST_RTL
   ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_skid.sv
   ${TVR_ROOT}/rtl/tvr_template_gen.sv ${TVR_ROOT}/rtl/tvr_ray_dispatch.sv
   ${TVR_ROOT}/rtl/tvr_leap_traverser.sv ${TVR_ROOT}/rtl/tvr_addr_unit.sv
-  ${TVR_ROOT}/rtl/tvr_brick_scan.sv ${TVR_ROOT}/rtl/tvr_div_pipe.sv ${TVR_ROOT}/rtl/tvr_compositor.sv ${TVR_ROOT}/rtl/tvr_raycaster.sv)
+  ${TVR_ROOT}/rtl/tvr_brick_scan.sv ${TVR_ROOT}/rtl/tvr_brick_build.sv ${TVR_ROOT}/rtl/tvr_div_pipe.sv ${TVR_ROOT}/rtl/tvr_compositor.sv ${TVR_ROOT}/rtl/tvr_raycaster.sv)
 
 add_executable(tvr_raycast_tests ${TVR_ROOT}/tests/main.cpp
   ${TVR_RAYCAST_DIR}/test_tvr_raycaster.cpp ${TVR_RAYCAST_DIR}/test_tvr_raycast_units.cpp
