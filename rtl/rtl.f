@@ -7,6 +7,7 @@
 tvr_pkg.sv
 // shared handshake cells
 tvr_fifo.sv
+tvr_fifo_ram.sv
 tvr_skid.sv
 // ray-casting datapath
 tvr_template_gen.sv

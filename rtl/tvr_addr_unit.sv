@@ -6,7 +6,9 @@
 //   Requests: each bank request is issued as soon as that bank is ready and has a credit (at
 //   most MaxOutstanding requests per bank between issue and consumption of the response); a
 //   beat is taken when all its requests are out. Every beat (also LEAP and END) waits in order
-//   in a meta FIFO; responses wait in one FIFO per bank (Depth MaxOutstanding, never full).
+//   in a meta FIFO; responses wait in one FIFO per bank (Depth MaxOutstanding, never full);
+//   both are tvr_fifo_ram (block RAM, registered heads), so MaxOutstanding can cover a long
+//   memory latency (MaxOutstanding >= latency + 3 keeps one beat per cycle).
 //   out: the head beat with voxels (0 for lanes not in the mask) once all its voxels are in.
 //   Throughput one beat per cycle; latency 1 cycle + memory latency. Mirrors tvr::AddrUnit.
 module tvr_addr_unit #(
@@ -145,7 +147,7 @@ module tvr_addr_unit #(
   logic [Lanes-1:0] rsp_valid;
   logic [7:0]       rsp_head [Lanes];
 
-  tvr_fifo #(.Depth(MetaDepth), .Width(MetaW)) u_meta (
+  tvr_fifo_ram #(.Depth(MetaDepth), .Width(MetaW)) u_meta (
     .clk_i, .rst_ni,
     .in_valid_i  (accept),
     .in_ready_o  (meta_ready),
@@ -164,7 +166,7 @@ module tvr_addr_unit #(
   logic [Lanes-1:0] rsp_ready, rsp_full, rsp_empty;
   logic [Lanes*$clog2(MaxOutstanding+1)-1:0] rsp_count;  // FIFO status: the credits bound it
   for (genvar p = 0; p < Lanes; p++) begin : g_bank
-    tvr_fifo #(.Depth(MaxOutstanding), .Width(8)) u_rsp (
+    tvr_fifo_ram #(.Depth(MaxOutstanding), .Width(8)) u_rsp (
       .clk_i, .rst_ni,
       .in_valid_i  (mc_rsp_valid_i[p]),
       .in_ready_o  (rsp_ready[p]),

@@ -745,11 +745,15 @@ module tvr_leap_traverser #(
     assign run_empty = (cfg_i.mode == tvr_pkg::ModeMip || cfg_i.mode == tvr_pkg::ModeMinIp)
                      ? !(|lane_blocks) : s2_static_empty;
 
-    logic all_done, is_end_seg, do_leap, run_last;
+    logic all_done, is_end_seg, do_leap, run_last, leap_beat, leap_now;
     assign all_done   = &lane_done;
     assign is_end_seg = s2_q.kind == SegEnd;
     assign do_leap    = (s2_q.kind == SegRun) && !in_run_q && run_empty;
     assign run_last   = (w_s + 9'd1) == (s2_q.s + s2_q.n);   // last step of the segment
+    // Only average (the steps count) and MinIP (a leaped brick is seen) read a LEAP beat; in
+    // the other modes a leap leaves the walker without one.
+    assign leap_beat  = cfg_i.mode == tvr_pkg::ModeAverage || cfg_i.mode == tvr_pkg::ModeMinIp;
+    assign leap_now   = head && !is_end_seg && !all_done && do_leap;
 
     logic               dec_valid, dec_ready, dec_fire, early;
     logic [Lanes-1:0]   dec_mask;
@@ -774,7 +778,7 @@ module tvr_leap_traverser #(
           dec_beat.kind = tvr_pkg::BeatEnd;
           early         = 1'b1;
         end else if (do_leap) begin
-          dec_valid     = 1'b1;
+          dec_valid     = leap_beat;
           dec_beat.kind = tvr_pkg::BeatLeap;
           dec_mask      = ~lane_done;
         end else begin
@@ -792,7 +796,8 @@ module tvr_leap_traverser #(
     always_comb begin
       s2_pop = stale;
       if (head) begin
-        if (is_end_seg || all_done || do_leap) s2_pop = dec_fire;
+        if (is_end_seg || all_done) s2_pop = dec_fire;
+        else if (do_leap) s2_pop = leap_beat ? dec_fire : 1'b1;
         else s2_pop = step_done && (dec_fire || !dec_valid);
       end
     end
@@ -845,7 +850,7 @@ module tvr_leap_traverser #(
       .out_data_o ({out_beat_o, out_mask_o, out_alive_o})
     );
 
-    assign evt_leap_o       = dec_fire && (dec_beat.kind == tvr_pkg::BeatLeap);
+    assign evt_leap_o       = leap_now && (leap_beat ? dec_fire : 1'b1);
     assign evt_leap_steps_o = dec_beat.n;
     assign evt_bundle_o     = dec_fire && (dec_beat.kind == tvr_pkg::BeatEnd);
     assign evt_early_term_o = abort;

@@ -21,7 +21,8 @@ module tvr_top #(
   parameter int unsigned MemAddrW       = 24,   // per-bank word address
   parameter int unsigned MaxBpW         = 512,
   parameter int unsigned MaxBpH         = 512,
-  parameter int unsigned MaxOutstanding = 32,   // memory requests in flight per bank
+  parameter int unsigned MaxOutstanding = 32,   // memory requests in flight per bank (shade, slice)
+  parameter int unsigned RayOutstanding = 256,  // the ray caster's, in block RAM: hides latency <= RayOutstanding - 3
   parameter int unsigned MaxDimLog2     = 8,    // volume dims up to 2^MaxDimLog2 (brick map size)
   parameter bit          HasShade       = 1'b1, // normals, smoothing, Phong (tvr_shade)
   parameter bit          HasSlice       = 1'b1, // oblique slices (tvr_slice)
@@ -88,7 +89,7 @@ module tvr_top #(
   localparam int unsigned ClShade  = 0;
   localparam int unsigned ClRay    = 1;
   localparam int unsigned ClSlice  = 2;
-  localparam int unsigned ArbDepth = 2 * MaxOutstanding;
+  localparam int unsigned ArbDepth = RayOutstanding + MaxOutstanding;  // ray caster + shade or slice
 
   // ---------------------------------------------------------------- registers
   tvr_pkg::cfg_t    cfg;
@@ -285,7 +286,7 @@ module tvr_top #(
     .Lanes         (Lanes),
     .BrickLog2     (BrickLog2),
     .MemAddrW      (MemAddrW),
-    .MaxOutstanding(MaxOutstanding),
+    .MaxOutstanding(RayOutstanding),
     .MaxDimLog2    (MaxDimLog2),
     .HasLeap       (HasLeap),
     .HasShade      (HasShade),

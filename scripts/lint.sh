@@ -101,7 +101,7 @@ EXPECTED_WARNINGS='Replacing memory .* with list of registers'
 
 if [ "$want_yosys" = 1 ]; then
   PATH="$PATH:$HOME/.local/bin"
-  params="-chparam Lanes 2 -chparam MaxBpW 16 -chparam MaxBpH 16 -chparam MaxOutstanding 4 -chparam MaxDimLog2 5"
+  params="-chparam Lanes 2 -chparam MaxBpW 16 -chparam MaxBpH 16 -chparam MaxOutstanding 4 -chparam RayOutstanding 4 -chparam MaxDimLog2 5"
   # Yosys 0.23's SAT-based resource sharing (`share`) builds structural (never sensitised) logic
   # loops out of the traverser's table reads; the current Yosys does not, so only the 0.23 run
   # goes without it (-noshare). Everything else is the same script.

@@ -78,7 +78,7 @@ verilate(tvr_sim_lite
   TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${TVR_RTL_SOURCES}
   VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_LITE_MAX_BP}
-                 -GMaxBpH=${TVR_LITE_MAX_BP} -GMaxDimLog2=${TVR_LITE_MAX_DIM_LOG2} -GMaxOutstanding=4
+                 -GMaxBpH=${TVR_LITE_MAX_BP} -GMaxDimLog2=${TVR_LITE_MAX_DIM_LOG2} -GMaxOutstanding=4 -GRayOutstanding=4
                  -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
                  -GHasEventCounters=0 -GHasComposite=0
                  --x-assign unique --x-initial unique

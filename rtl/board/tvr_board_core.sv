@@ -94,7 +94,8 @@ module tvr_board_core #(
 
   tvr_top #(
     .Lanes(Lanes), .BrickLog2(BrickLog2), .MemAddrW(MemAddrW), .MaxBpW(MaxBpW),
-    .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .MaxDimLog2(MaxDimLog2),
+    .MaxBpH(MaxBpH), .MaxOutstanding(MaxOutstanding), .RayOutstanding(MaxOutstanding),
+    .MaxDimLog2(MaxDimLog2),
     .HasShade(HasShade), .HasSlice(HasSlice), .HasLeap(HasLeap), .HasBilinear(HasBilinear),
     .HasEventCounters(HasEventCounters), .HasComposite(HasComposite)
   ) u_core (

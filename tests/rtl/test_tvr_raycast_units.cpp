@@ -1,5 +1,5 @@
-// Unit benches of the ray-casting datapath: tvr_fifo and tvr_skid (against a queue model),
-// tvr_template_gen (its RAM writes against tvr::TemplateGen) and tvr_ray_dispatch (its bundles
+// Unit benches of the ray-casting datapath: tvr_fifo, tvr_fifo_ram and tvr_skid (against a
+// queue model), tvr_template_gen (its RAM writes against tvr::TemplateGen) and tvr_ray_dispatch (its bundles
 // against tvr::RayDispatch), transaction by transaction.
 #include <catch2/catch.hpp>
 
@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "Vtvr_fifo.h"
+#include "Vtvr_fifo_ram.h"
+#include "Vtvr_fifo_ram_d2.h"
 #include "Vtvr_ray_dispatch.h"
 #include "Vtvr_skid.h"
 #include "Vtvr_template_gen.h"
@@ -29,7 +31,9 @@ auto ticker(Dut& dut) {
   };
 }
 
-// Random traffic through a valid/ready cell; checks order, no loss, no duplicate.
+// Random traffic through a valid/ready cell; checks order, no loss, no duplicate. Phases:
+// mixed traffic, a consumer that rarely takes (the cell fills), both sides every cycle (a FIFO
+// must then pass one entry per cycle: no bubble while it holds entries), a draining consumer.
 template <bool kFifo, typename Dut>
 void queue_traffic(Dut& dut, unsigned capacity_hint) {
   std::mt19937 rng(7);
@@ -39,8 +43,10 @@ void queue_traffic(Dut& dut, unsigned capacity_hint) {
   tvr_bench::reset(dut, tick);
   std::deque<uint32_t> model;
   uint32_t next = 1, received = 0;
-  for (int cyc = 0; cyc < 5000; ++cyc) {
-    const bool push = rng() % 3 != 0, pop = rng() % 4 != 0;
+  for (int cyc = 0; cyc < 8000; ++cyc) {
+    const int phase = cyc / 2000;
+    const bool push = phase == 2 || (phase == 3 ? rng() % 2 == 0 : rng() % 3 != 0);
+    const bool pop = phase == 1 ? rng() % 8 == 0 : phase == 2 || rng() % 4 != 0;
     dut.in_valid_i = push;
     dut.in_data_i = next & 0xFFFF;
     dut.out_ready_i = pop;
@@ -49,6 +55,7 @@ void queue_traffic(Dut& dut, unsigned capacity_hint) {
       REQUIRE(dut.count_o == model.size());
       REQUIRE(bool(dut.full_o) == (model.size() == capacity_hint));
       REQUIRE(bool(dut.empty_o) == model.empty());
+      if (phase == 2 && cyc % 2000 > 4) REQUIRE((dut.out_valid_o || model.empty()));
     }
     if (dut.out_valid_o && pop) {
       REQUIRE_FALSE(model.empty());
@@ -63,6 +70,55 @@ void queue_traffic(Dut& dut, unsigned capacity_hint) {
     tick();
   }
   CHECK(received > 1000);
+}
+
+// tvr_fifo_ram against a std::deque under random push and pop: in windows of 64 cycles the push
+// and pop probabilities are drawn from {0, 1/16, 1/2, 15/16, 1}, so the FIFO runs full and
+// empty again and again and passes through every fill level in between. Every cycle checks
+// count, full, empty, valid and the head entry (not only when it is taken), so the cycle after
+// a push into an empty FIFO shows that entry and a FIFO holding entries never shows a bubble.
+template <typename Dut>
+void fifo_ram_random(Dut& dut, unsigned depth, uint32_t seed) {
+  std::mt19937 rng(seed);
+  auto tick = ticker(dut);
+  dut.in_valid_i = 0;
+  dut.out_ready_i = 0;
+  tvr_bench::reset(dut, tick);
+  std::deque<uint32_t> model;
+  const unsigned odds[5] = {0, 1, 8, 15, 16};   // in 16ths
+  unsigned push_odds = 8, pop_odds = 8, full_cycles = 0, empty_cycles = 0;
+  unsigned full_push_pop = 0, pops = 0;
+  for (int cyc = 0; cyc < 40000; ++cyc) {
+    if (cyc % 64 == 0) {
+      push_odds = odds[rng() % 5];
+      pop_odds = odds[rng() % 5];
+    }
+    const bool push = rng() % 16 < push_odds, pop = rng() % 16 < pop_odds;
+    const uint32_t data = rng() & 0xFFFF;
+    dut.in_valid_i = push;
+    dut.in_data_i = data;
+    dut.out_ready_i = pop;
+    dut.eval();
+    REQUIRE(dut.count_o == model.size());
+    REQUIRE(bool(dut.full_o) == (model.size() == depth));
+    REQUIRE(bool(dut.in_ready_o) == (model.size() < depth));
+    REQUIRE(bool(dut.empty_o) == model.empty());
+    REQUIRE(bool(dut.out_valid_o) == !model.empty());
+    if (!model.empty()) REQUIRE(dut.out_data_o == model.front());
+    full_cycles += model.size() == depth;
+    empty_cycles += model.empty();
+    full_push_pop += model.size() == depth && push && pop;
+    if (pop && !model.empty()) {
+      model.pop_front();
+      ++pops;
+    }
+    if (push && dut.in_ready_o) model.push_back(data);
+    tick();
+  }
+  CHECK(full_cycles > 1000);
+  CHECK(empty_cycles > 1000);
+  CHECK(full_push_pop > 50);   // a push while full is refused even when a pop frees a slot
+  CHECK(pops > 10000);
 }
 
 // The RAM writes of tvr_template_gen for one configuration.
@@ -130,6 +186,23 @@ TEST_CASE("fifo: order, count, full and empty under random traffic", "[rtl]") {
   auto dut = std::make_unique<Vtvr_fifo>();
   queue_traffic<true>(*dut, 5);
   dut->final();
+}
+
+TEST_CASE("fifo_ram: order, count, full and empty under random traffic, no bubble", "[rtl]") {
+  auto dut = std::make_unique<Vtvr_fifo_ram>();
+  queue_traffic<true>(*dut, 37);
+  dut->final();
+}
+
+TEST_CASE("fifo_ram: random push and pop through full and empty against a deque model", "[rtl]") {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    auto dut = std::make_unique<Vtvr_fifo_ram>();
+    fifo_ram_random(*dut, 37, seed);
+    dut->final();
+    auto dut2 = std::make_unique<Vtvr_fifo_ram_d2>();
+    fifo_ram_random(*dut2, 2, seed);
+    dut2->final();
+  }
 }
 
 TEST_CASE("skid: order and no loss under random traffic", "[rtl]") {

@@ -7,7 +7,7 @@
 
 # The one place the parameters of this build are set (MemAddrW as tb/ has it).
 set(TVR_GATE_TOP_MEM_ADDR_W 24)
-set(_gtop_params Lanes=1 MaxBpW=16 MaxBpH=16 MaxDimLog2=5 MemAddrW=${TVR_GATE_TOP_MEM_ADDR_W} MaxOutstanding=4)
+set(_gtop_params Lanes=1 MaxBpW=16 MaxBpH=16 MaxDimLog2=5 MemAddrW=${TVR_GATE_TOP_MEM_ADDR_W} MaxOutstanding=4 RayOutstanding=4)
 # Netlist options of gate_check.sh. --noshare: Yosys 0.23's `share` pass builds false logic
 # loops in tvr_leap_traverser (scripts/lint.sh runs 0.23 with -noshare for the same reason).
 set(TVR_GATE_TOP_FLOW "--noshare" CACHE STRING "gate_check.sh options for the tvr_top netlist")

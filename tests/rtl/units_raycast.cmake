@@ -9,7 +9,7 @@ else()
   set(TVR_RAYCAST_VLT -Wno-UNUSEDPARAM)
 endif()
 set(TVR_RAYCAST_RTL
-  ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_skid.sv
+  ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_fifo_ram.sv ${TVR_ROOT}/rtl/tvr_skid.sv
   ${TVR_ROOT}/rtl/tvr_template_gen.sv ${TVR_ROOT}/rtl/tvr_ray_dispatch.sv
   ${TVR_ROOT}/rtl/tvr_leap_traverser.sv ${TVR_ROOT}/rtl/tvr_addr_unit.sv
   ${TVR_ROOT}/rtl/tvr_brick_scan.sv ${TVR_ROOT}/rtl/tvr_brick_build.sv ${TVR_ROOT}/rtl/tvr_div_pipe.sv ${TVR_ROOT}/rtl/tvr_compositor.sv ${TVR_ROOT}/rtl/tvr_raycaster.sv)
@@ -52,6 +52,12 @@ verilate(tvr_raycast_tests PREFIX Vtvr_ray_dispatch TOP_MODULE tvr_ray_dispatch
 verilate(tvr_raycast_tests PREFIX Vtvr_fifo TOP_MODULE tvr_fifo
   VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GDepth=5 -GWidth=16
   SOURCES ${TVR_ROOT}/rtl/tvr_fifo.sv)
+verilate(tvr_raycast_tests PREFIX Vtvr_fifo_ram TOP_MODULE tvr_fifo_ram
+  VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GDepth=37 -GWidth=16
+  SOURCES ${TVR_ROOT}/rtl/tvr_fifo_ram.sv)
+verilate(tvr_raycast_tests PREFIX Vtvr_fifo_ram_d2 TOP_MODULE tvr_fifo_ram
+  VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GDepth=2 -GWidth=16
+  SOURCES ${TVR_ROOT}/rtl/tvr_fifo_ram.sv)
 verilate(tvr_raycast_tests PREFIX Vtvr_skid TOP_MODULE tvr_skid
   VERILATOR_ARGS -Wall ${TVR_RAYCAST_VLT} -GWidth=16
   SOURCES ${TVR_ROOT}/rtl/tvr_skid.sv)
