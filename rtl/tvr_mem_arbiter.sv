@@ -1,7 +1,7 @@
 // tvr_mem_arbiter: shares the P volume-memory banks between the core's memory clients.
 //   Clients x Banks request ports (client c, bank p at index c*Banks + p), fixed priority per
 //   bank: the lowest client index that requests wins. Each bank keeps a FIFO of the client ids
-//   it has sent, so the in-order responses of that bank go back to the client that asked; a
+//   it has sent (tvr_fifo_ram: block RAM, Depth ids), so the in-order responses of that bank go back to the client that asked; a
 //   bank's ready is low while its id FIFO is full. Requests and responses pass without a
 //   register (no added latency). Response data is broadcast; rsp_valid selects the client.
 //   While a bank's request waits for mem_req_ready the grant is held, so the address at the
@@ -12,7 +12,7 @@ module tvr_mem_arbiter #(
   parameter int unsigned Clients = 3,
   parameter int unsigned Banks   = 4,
   parameter int unsigned AddrW   = 24,
-  parameter int unsigned Depth   = 16   // requests in flight per bank
+  parameter int unsigned Depth   = 16   // requests in flight per bank (>= 2)
 ) (
   input  logic clk_i,
   input  logic rst_ni,
@@ -31,8 +31,6 @@ module tvr_mem_arbiter #(
 );
 
   localparam int unsigned IdW  = Clients > 1 ? $clog2(Clients) : 1;
-  localparam int unsigned PtrW = Depth > 1 ? $clog2(Depth) : 1;
-  localparam int unsigned CntW = $clog2(Depth + 1);
 
   assign cl_rsp_data_o = mem_rsp_data_i;
 
@@ -60,14 +58,27 @@ module tvr_mem_arbiter #(
     logic           hold_q;
     logic [IdW-1:0] hold_id_q, sel_id;
 
-    // Id FIFO.
-    logic [IdW-1:0]  ids_q [Depth];
-    logic [PtrW-1:0] wr_ptr_q, rd_ptr_q;
-    logic [CntW-1:0] count_q;
-    logic            full, push, pop;
-    assign full = count_q == CntW'(Depth);
+    // Id FIFO: block RAM with a registered head (tvr_fifo_ram), deep enough for the clients'
+    // requests in flight; a response pops its id.
+    logic [IdW-1:0] head_id;
+    logic           full, push, pop, ids_ready, ids_valid, ids_empty;
+    logic [$clog2(Depth+1)-1:0] ids_count;
     assign push = mem_req_valid_o[p] && mem_req_ready_i[p];
     assign pop  = mem_rsp_valid_i[p];
+    tvr_fifo_ram #(.Depth(Depth), .Width(IdW)) u_ids (
+      .clk_i, .rst_ni,
+      .in_valid_i  (push),
+      .in_ready_o  (ids_ready),
+      .in_data_i   (sel_id),
+      .out_valid_o (ids_valid),
+      .out_ready_i (pop),
+      .out_data_o  (head_id),
+      .count_o     (ids_count),
+      .full_o      (full),
+      .empty_o     (ids_empty)
+    );
+    logic ids_unused;  // ready is !full; a response always finds its id (valid)
+    assign ids_unused = ^{ids_ready, ids_valid, ids_count, ids_empty};
 
     assign mem_req_valid_o[p] = (any_req || hold_q) && !full;
     assign mem_req_addr_o[p*AddrW +: AddrW] = cl_req_addr_i[(32'(sel_id)*Banks + p)*AddrW +: AddrW];
@@ -87,24 +98,9 @@ module tvr_mem_arbiter #(
     for (genvar c = 0; c < Clients; c++) begin : g_client
       assign cl_req_ready_o[c*Banks + p] = (hold_q ? hold_id_q == IdW'(c) : !higher_req[c]) &&
                                            mem_req_ready_i[p] && !full;
-      assign cl_rsp_valid_o[c*Banks + p] = pop && ids_q[rd_ptr_q] == IdW'(c);
+      assign cl_rsp_valid_o[c*Banks + p] = pop && head_id == IdW'(c);
     end
 
-    always_ff @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) begin
-        wr_ptr_q <= '0;
-        rd_ptr_q <= '0;
-        count_q  <= '0;
-      end else begin
-        if (push) wr_ptr_q <= 32'(wr_ptr_q) == Depth - 1 ? '0 : wr_ptr_q + PtrW'(1);
-        if (pop)  rd_ptr_q <= 32'(rd_ptr_q) == Depth - 1 ? '0 : rd_ptr_q + PtrW'(1);
-        if (push && !pop) count_q <= count_q + CntW'(1);
-        else if (pop && !push) count_q <= count_q - CntW'(1);
-      end
-    end
-    always_ff @(posedge clk_i) begin
-      if (push) ids_q[wr_ptr_q] <= sel_id;
-    end
   end
 
 endmodule

@@ -52,9 +52,9 @@ if rtl != flist("rtl/rtl.f"): bad.append("fileset rtl differs from rtl/rtl.f (or
 if names("board") != flist("rtl/board/board.f"): bad.append("fileset board differs from rtl/board/board.f")
 cpp = {n for n in names("testbench") if n.endswith(".cpp")}
 want = {os.path.relpath(os.path.join(r, f), src) for r, _, fs in os.walk(os.path.join(src, "ref/src")) for f in fs if f.endswith(".cpp")}
-# tvr-sim: tb/tvr_sim.cpp and the tvr_sim library of tb/CMakeLists.txt without the P = 1 build.
+# tvr-sim: tb/tvr_sim.cpp and the tvr_sim library of tb/CMakeLists.txt without the P = 1 and P = 8 builds.
 lib = re.search(r"add_library\(tvr_sim STATIC ([^)]*)\)", open(os.path.join(src, "tb/CMakeLists.txt")).read())
-want |= {"tb/tvr_sim.cpp"} | {"tb/" + f for f in lib.group(1).split() if f != "sim_p1.cpp"}
+want |= {"tb/tvr_sim.cpp"} | {"tb/" + f for f in lib.group(1).split() if f not in ("sim_p1.cpp", "sim_p8.cpp")}
 hdr = {n for n in names("testbench") if n.endswith(".h")}
 want_h = {os.path.relpath(os.path.join(r, f), src) for d in ("tb", "ref/include", "ref/src")
           for r, _, fs in os.walk(os.path.join(src, d)) for f in fs if f.endswith(".h")}
