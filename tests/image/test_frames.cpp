@@ -160,6 +160,46 @@ TEST_CASE("frame: long random memory latency, stalls, bandwidth and back-pressur
   }
 }
 
+// External memory answers hundreds of cycles late: the ray caster's queues (RayOutstanding
+// reads per bank in flight) and the arbiter's id FIFOs must hold that many, in order, with
+// jitter and stalls on top, and no pixel may change.
+TEST_CASE("frame: memory latency 200 with jitter, stalls and back-pressure, P = 1, 4 and 8", "[image]") {
+  tvr_tb::SimOptions far;
+  far.mem.latency = 200;
+  far.mem.jitter = 16;
+  far.mem.stall = 0.2;
+  far.mem.seed = 5;
+  far.out_stall = 0.3;
+  for (const char* mode : {"firsthit", "average", "mip", "minip", "composite"}) {
+    SECTION(std::string("P = 4 ") + mode) {
+      run_frame(render({"--mode", mode, "--azimuth", "30", "--elevation", "20"}), far);
+    }
+  }
+  SECTION("P = 1 composite, P = 8 mip and minip") {
+    auto args = render({"--mode", "composite", "--azimuth", "-40", "--elevation", "10"});
+    args[6] = "1";  // --lanes 1
+    run_frame(args, far);
+    for (const char* mode : {"mip", "minip"}) {
+      args = render({"--mode", mode, "--azimuth", "60", "--elevation", "-15"});
+      args[6] = "8";
+      run_frame(args, far);
+    }
+  }
+  SECTION("P = 4 firsthit phong, gradient normals (the shading client at latency 200)") {
+    run_frame(render({"--mode", "firsthit", "--shading", "phong", "--normals", "gradient", "--azimuth", "30"}), far);
+  }
+  SECTION("the ray caster hides latency 200: MIP without leaping within 10 % of latency 0") {
+    tvr_tb::SimOptions lat200;
+    lat200.mem.latency = 200;
+    const std::vector<std::string> args = {"render", "--phantom", "shepp-logan:24", "--viewport", "64x64", "--lanes",
+                                           "4", "--mode", "mip", "--no-leap", "--azimuth", "30", "--elevation", "20"};
+    const FrameRun near = run_frame(args);
+    const FrameRun late = run_frame(args, lat200);
+    CHECK(tvr_tb::count_differences(near.rtl.image, late.rtl.image) == 0);
+    CHECK(double(late.rtl.counters.cycles) <= 1.1 * double(near.rtl.counters.cycles));
+  }
+}
+
 namespace {
 std::string data_file(const char* name) {
   const std::string path = std::string(TVR_DATA_DIR) + "/" + name;
