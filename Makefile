@@ -11,7 +11,7 @@ BRAIN    = data/brain.256x256x109
 N       ?= 1000
 SEED    ?= $(shell date +%s)
 
-.PHONY: all build deps data test test-fast lint sim wave synth gate demo bench soak view help clean
+.PHONY: all build deps data test test-fast lint formal sim wave synth gate demo bench soak view help clean
 
 all: build
 
@@ -20,6 +20,7 @@ help:
 	@echo "make test       install what is missing, fetch the volumes, build, run every test (ctest)"
 	@echo "make test-fast  the tests without the [slow] set"
 	@echo "make lint       verilator --lint-only -Wall on every module, and Yosys reads the core"
+	@echo "make formal     SymbiYosys proofs of formal/*.sby (k-induction and covers): a table"
 	@echo "make sim        one frame of the engine CT through the RTL, compared with the reference"
 	@echo "make wave       an FST trace of a small frame and a GTKWave save file"
 	@echo "make synth      synthesis and place-and-route for iCE40, ECP5 and Xilinx 7: a table"
@@ -51,6 +52,9 @@ test-fast: deps build
 
 lint: deps
 	@scripts/lint.sh
+
+formal: deps
+	@scripts/formal.sh
 
 # Only the programs a target runs: cmake --build with --target.
 build_only = cmake --build $(BUILD) -j $(JOBS) --target

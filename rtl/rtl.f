@@ -4,6 +4,8 @@
 // With -f from the repository root the -y line below lets the bare names resolve; readers that
 // take this file as a plain list skip lines starting with '-'.
 -y rtl
+// assertion macros (empty in synthesis), then the package
+tvr_assert.svh
 tvr_pkg.sv
 // shared handshake cells
 tvr_fifo.sv

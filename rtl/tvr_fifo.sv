@@ -54,4 +54,42 @@ module tvr_fifo #(
   always_ff @(posedge clk_i) begin
     if (push) mem_q[wr_ptr_q] <= in_data_i;
   end
+
+  // Properties (rtl/tvr_assert.svh; proven by formal/fifo.sby).
+  `TVR_ASSERT(CountInRange, 32'(count_q) <= Depth)
+  `TVR_ASSERT(PtrInRange, 32'(wr_ptr_q) < Depth && 32'(rd_ptr_q) < Depth)
+  // The pointers are count entries apart.
+  `TVR_ASSERT(PtrsMatchCount, 32'(wr_ptr_q) == (32'(rd_ptr_q) + 32'(count_q)) % Depth)
+  `TVR_ASSERT_HOLD(OutHold, out_valid_o, out_ready_i, out_data_o)
+  `TVR_ASSERT_NEXT(CountStep, 1'b1, 32'(count_q) == 32'($past(count_q)) + 32'($past(push)) - 32'($past(pop)))
+  `TVR_COVER(Fills, full_o)
+`ifdef FORMAL
+  // Proof only: beats leave in the order they came, with their data. The beat numbered
+  // fv_seq (modulo 2 Depth; any number the solver picks) is followed from push to pop.
+  localparam int unsigned SeqW = CntW + 1;
+  logic [SeqW-1:0] fv_in_seq_q, fv_out_seq_q, fv_dist;
+  (* anyconst *) logic [SeqW-1:0] fv_seq;
+  logic [Width-1:0] fv_data_q;
+  logic             fv_inside;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      fv_in_seq_q  <= '0;
+      fv_out_seq_q <= '0;
+    end else begin
+      fv_in_seq_q  <= fv_in_seq_q + SeqW'(push);
+      fv_out_seq_q <= fv_out_seq_q + SeqW'(pop);
+    end
+  end
+  always_ff @(posedge clk_i) begin
+    if (push && fv_in_seq_q == fv_seq) fv_data_q <= in_data_i;
+  end
+  assign fv_dist   = fv_seq - fv_out_seq_q;
+  assign fv_inside = fv_dist < SeqW'(count_q);
+  `TVR_ASSERT(SeqMatchesCount, fv_in_seq_q - fv_out_seq_q == SeqW'(count_q))
+  `TVR_ASSERT(TrackedStored,
+              !fv_inside || mem_q[(32'(rd_ptr_q) + 32'(fv_dist)) % Depth] == fv_data_q)
+  `TVR_ASSERT(TrackedLeavesIntact, !(pop && fv_out_seq_q == fv_seq) || out_data_o == fv_data_q)
+  `TVR_COVER(TrackedLeaves, pop && fv_out_seq_q == fv_seq && fv_seq == SeqW'(Depth + 1))
+`endif
+  `TVR_COVER(FullPushPop, full_o && in_valid_i && out_ready_i)
 endmodule

@@ -42,4 +42,18 @@ module tvr_skid #(
     if (out_load) out_data_q <= spill_valid_q ? spill_data_q : in_data_i;
     else if (in_valid_i && !spill_valid_q) spill_data_q <= in_data_i;
   end
+
+  // Properties (rtl/tvr_assert.svh; proven by formal/skid.sby).
+  `TVR_ASSERT_HOLD(OutHold, out_valid_o, out_ready_i, out_data_o)
+  `TVR_ASSERT(SpillBehindOut, !spill_valid_q || out_valid_q)
+  // A beat accepted while the output stalls is caught, never lost.
+  `TVR_ASSERT_NEXT(InCaught, in_valid_i && in_ready_o && !out_load,
+                   spill_valid_q && spill_data_q == $past(in_data_i))
+  // Data moves in order: input to output, or input to spill to output.
+  `TVR_ASSERT_NEXT(InToOut, in_valid_i && in_ready_o && out_load,
+                   out_valid_q && out_data_q == $past(in_data_i))
+  `TVR_ASSERT_NEXT(SpillToOut, spill_valid_q && out_load,
+                   out_valid_q && out_data_q == $past(spill_data_q))
+  `TVR_COVER(Full, spill_valid_q)
+  `TVR_COVER(FullDrains, $past(spill_valid_q) && out_ready_i && in_valid_i)
 endmodule

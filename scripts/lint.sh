@@ -79,6 +79,7 @@ if [ "$want_verilator" = 1 ]; then
   for f in "${files[@]}"; do
     base="$(basename "$f" .sv)"
     [ "$base" = tvr_pkg ] && continue
+    case "$f" in *.svh) continue ;; esac   # macros (tvr_assert.svh), not a module
     mod="$(grep -m1 -oE '^module[[:space:]]+[A-Za-z_0-9]+' "$f" | awk '{print $2}')"
     [ -z "$mod" ] && { report "verilator $base" FAIL "no module in $f"; continue; }
     vlint "$mod" "$mod"

@@ -43,7 +43,7 @@ foreach(_p 4 1 8)
     TOP_MODULE tvr_top
     TRACE_FST
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${TVR_RTL_SOURCES}
-    VERILATOR_ARGS -Wall -GLanes=${_p} -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_MAX_BP} -GMaxBpH=${TVR_MAX_BP}
+    VERILATOR_ARGS -Wall --assert -GLanes=${_p} -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_MAX_BP} -GMaxBpH=${TVR_MAX_BP}
                    --x-assign unique --x-initial unique
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 endforeach()
@@ -77,7 +77,7 @@ verilate(tvr_sim_lite
   TOP_MODULE tvr_top
   TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${TVR_RTL_SOURCES}
-  VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_LITE_MAX_BP}
+  VERILATOR_ARGS -Wall --assert -GLanes=1 -GMemAddrW=${TVR_MEM_ADDR_W} -GMaxBpW=${TVR_LITE_MAX_BP}
                  -GMaxBpH=${TVR_LITE_MAX_BP} -GMaxDimLog2=${TVR_LITE_MAX_DIM_LOG2} -GMaxOutstanding=4 -GRayOutstanding=4
                  -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
                  -GHasEventCounters=0 -GHasComposite=0

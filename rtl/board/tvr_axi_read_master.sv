@@ -248,4 +248,43 @@ module tvr_axi_read_master #(
 
   logic unused_rid;
   assign unused_rid = ^m_axi_rid;
+
+  // ---------------------------------------------------------------- properties
+  // (rtl/tvr_assert.svh; proven by formal/axi_read_master.sby.) As an AXI4 master: AR holds
+  // until taken, every burst is one line, aligned, INCR, full width; no more bursts than
+  // lines reserved; the slave sends data only for bursts asked. On the core side: requests
+  // are held until taken (the arbiter's MemHolds), one response per request.
+  for (genvar p = 0; p < Lanes; p++) begin : g_core_props
+    `TVR_ASSUME_HOLD(CoreHolds, mem_req_valid_i[p], mem_req_ready_o[p],
+                     mem_req_addr_i[p*MemAddrW +: MemAddrW])
+  end
+  `TVR_ASSERT_HOLD(ArHolds, m_axi_arvalid, m_axi_arready,
+                   {m_axi_araddr, m_axi_arlen, m_axi_arsize, m_axi_arburst, m_axi_arid})
+  `TVR_ASSERT(ArOneAlignedLine, !m_axi_arvalid || (m_axi_araddr[LineLog-1:0] == '0 &&
+                                m_axi_arlen == 8'(BurstLen - 1) && m_axi_arburst == 2'b01 &&
+                                m_axi_arsize == 3'(ByteLog)))
+  `TVR_ASSERT(ReservedBounded, 32'(reserved_q) <= MaxBursts && 32'(complete_q) <= MaxBursts)
+  `TVR_ASSERT(QueueBounded, 32'(q_count_q) <= QueueDepth &&
+                            32'(q_wr_q) == (32'(q_rd_q) + 32'(q_count_q)) % QueueDepth)
+`ifdef TVR_CHECKS
+  // Bursts asked and not yet complete; requests taken and not yet answered.
+  logic [CntW:0] fv_bursts_q;
+  logic [QW+1:0] fv_open_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      fv_bursts_q <= '0;
+      fv_open_q   <= '0;
+    end else begin
+      fv_bursts_q <= fv_bursts_q + (CntW+1)'(m_axi_arvalid && m_axi_arready) - (CntW+1)'(line_done);
+      fv_open_q   <= fv_open_q + (QW+2)'(take) - (QW+2)'(|mem_rsp_valid_o);
+    end
+  end
+  `TVR_ASSUME(DataOnlyForABurst, !m_axi_rvalid || fv_bursts_q != '0)
+  // A reserved line is asked (AR pending), in flight, or buffered (the current one included).
+  `TVR_ASSERT(ReservedLines, 32'(reserved_q) == 32'(ar_valid_q) + 32'(fv_bursts_q) + 32'(complete_q))
+  `TVR_ASSERT(CurrentLineBuffered, !cur_valid_q || complete_q != '0)
+  `TVR_ASSERT(OneResponsePerRequest, 32'(fv_open_q) == 32'(q_count_q) + 32'(rsp_q))
+  `TVR_COVER(AllReserved, reserved_q == CntW'(MaxBursts) && fv_bursts_q != '0)
+  `TVR_COVER(HitInLine, take && !need_line)
+`endif
 endmodule

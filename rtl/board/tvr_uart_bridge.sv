@@ -256,4 +256,74 @@ module tvr_uart_bridge (
 
   logic unused;
   assign unused = ^{arg_q[63:56], arg_q[15:12], px_tlast_i};
+
+  // ---------------------------------------------------------------- properties
+  // (rtl/tvr_assert.svh; proven by formal/uart_bridge.sby.) The byte protocol: every command
+  // taken gets exactly its reply (W, V, I, a bad op: 1 byte; R: 5; P count: 6 per pixel + 1)
+  // and no byte more, before the next command is taken; the TX byte holds until taken. As an
+  // AXI4-Lite master: requests hold until taken, one transaction per W or R command.
+  `TVR_ASSERT_HOLD(TxHolds, tx_valid_o, tx_ready_i, tx_data_o)
+  `TVR_ASSERT(TxQueueConsistent, txq_count_q != 2'd3 && (txq_wr_q ^ txq_rd_q) == (txq_count_q == 2'd1))
+  `TVR_ASSERT_HOLD(AwHolds, m_axil_awvalid, m_axil_awready, m_axil_awaddr)
+  `TVR_ASSERT_HOLD(WHolds, m_axil_wvalid, m_axil_wready, {m_axil_wdata, m_axil_wstrb})
+  `TVR_ASSERT_HOLD(ArHolds, m_axil_arvalid, m_axil_arready, m_axil_araddr)
+`ifdef TVR_CHECKS
+  // The slave answers only what it was asked (its B after AW and W, its R after AR).
+  logic [1:0] fv_aw_open_q, fv_w_open_q, fv_ar_open_q;
+  logic       fv_b_fire, fv_r_fire;
+  assign fv_b_fire = m_axil_bvalid && m_axil_bready;
+  assign fv_r_fire = m_axil_rvalid && m_axil_rready;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      fv_aw_open_q <= '0;
+      fv_w_open_q  <= '0;
+      fv_ar_open_q <= '0;
+    end else begin
+      fv_aw_open_q <= fv_aw_open_q + 2'(m_axil_awvalid && m_axil_awready) - 2'(fv_b_fire);
+      fv_w_open_q  <= fv_w_open_q + 2'(m_axil_wvalid && m_axil_wready) - 2'(fv_b_fire);
+      fv_ar_open_q <= fv_ar_open_q + 2'(m_axil_arvalid && m_axil_arready) - 2'(fv_r_fire);
+    end
+  end
+  `TVR_ASSUME(BOnlyAfterWrite, !m_axil_bvalid || (fv_aw_open_q != '0 && fv_w_open_q != '0))
+  `TVR_ASSUME(ROnlyAfterRead, !m_axil_rvalid || fv_ar_open_q != '0)
+  `TVR_ASSERT(OneWrite, fv_aw_open_q == 2'(state_q == StAxiB || (state_q == StAxiW && aw_done_q)) &&
+                        fv_w_open_q == 2'(state_q == StAxiB || (state_q == StAxiW && w_done_q)))
+  `TVR_ASSERT(OneRead, fv_ar_open_q == 2'(state_q == StAxiR))
+
+  // Reply bytes the current command still owes: set when its op byte (or, for P, its count)
+  // is taken, one less per byte queued.
+  logic [39:0] fv_owed_q;
+  logic        fv_op_taken, fv_px_args;
+  assign fv_op_taken = state_q == StOp && rx_take;
+  assign fv_px_args  = state_q == StArgs && rx_take && arg_n_q == 4'd1 && op_q == OpPixels;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) fv_owed_q <= '0;
+    else if (fv_op_taken)
+      fv_owed_q <= rx_byte_q == OpRead ? 40'd5 : rx_byte_q == OpPixels ? 40'd0 : 40'd1;
+    else if (fv_px_args) fv_owed_q <= 40'({rx_byte_q, arg_q[23:0]}) * 40'd6 + 40'd1;
+    else fv_owed_q <= fv_owed_q - 40'(txq_push);
+  end
+  `TVR_ASSERT(NoByteUnowed, !txq_push || fv_owed_q != '0)
+  `TVR_ASSERT(ReplyDoneBeforeNext, state_q != StOp || fv_owed_q == '0)
+  // What is owed, by state (the induction's invariant).
+  logic [39:0] fv_px_owed;
+  assign fv_px_owed = 40'(count_q) * 40'd6 + 40'd1;
+  `TVR_ASSERT(OwedByState,
+              (state_q == StOp) ? (fv_owed_q == '0 && emit_n_q == '0 && ret_q == StOp) :
+              (state_q == StArgs) ? (fv_owed_q == (op_q == OpRead ? 40'd5 : op_q == OpPixels ? 40'd0 : 40'd1)) :
+              (state_q == StAxiW || state_q == StAxiB || state_q == StVolume) ? fv_owed_q == 40'd1 :
+              (state_q == StAxiAr || state_q == StAxiR) ? fv_owed_q == 40'd5 :
+              (state_q == StPixels) ? fv_owed_q == fv_px_owed :
+              (state_q == StEmit) ? (emit_n_q <= 3'd6 && (ret_q == StOp || ret_q == StPixels) &&
+                                     fv_owed_q == 40'(emit_n_q) + (ret_q == StPixels ? fv_px_owed : 40'd0)) :
+              1'b0)
+  `TVR_ASSERT(ReturnToOp, state_q == StEmit || ret_q == StOp)
+  `TVR_ASSERT(OpsKnown, state_q != StArgs || op_q == OpWrite || op_q == OpRead ||
+                        op_q == OpVolume || op_q == OpPixels)
+  `TVR_ASSERT(ArgsInRange, state_q != StArgs || (arg_n_q != 4'd0 && 32'(arg_n_q) + 32'(arg_i_q) ==
+                           (op_q == OpWrite ? 6 : op_q == OpRead ? 2 : op_q == OpVolume ? 8 : 4)))
+  `TVR_COVER(ReadAnswered, state_q == StEmit && emit_n_q == 3'd1 && op_q == OpRead && txq_push)
+  `TVR_COVER(TwoPixels, state_q == StPixels && count_q == 32'd0 && op_q == OpPixels &&
+                        $past(state_q) == StEmit && fv_owed_q == 40'd1 && arg_q[7:0] == 8'd2)
+`endif
 endmodule

@@ -22,8 +22,8 @@ foreach(cfg "axi_p1_d32_b1;1;32;1;2" "axi_p4_d64_b4;4;64;4;4" "axi_p8_d128_b2;8;
   list(GET cfg 3 burst)
   list(GET cfg 4 maxb)
   verilate(tvr_board_tests PREFIX V${prefix} TOP_MODULE tvr_axi_read_master
-    SOURCES ${TVR_BOARD_RTL}/tvr_axi_read_master.sv
-    VERILATOR_ARGS -Wall -GLanes=${lanes} -GMemAddrW=16 -GDataW=${dataw} -GBurstLen=${burst}
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr_assert.svh ${TVR_BOARD_RTL}/tvr_axi_read_master.sv
+    VERILATOR_ARGS -Wall --assert -GLanes=${lanes} -GMemAddrW=16 -GDataW=${dataw} -GBurstLen=${burst}
                    -GMaxBursts=${maxb} -GQueueDepth=16)
 endforeach()
 
@@ -54,7 +54,7 @@ if(_board_sim AND TARGET tvr_ref)
   target_link_libraries(tvr_board_tests PRIVATE tvr_ref)
   verilate(tvr_board_tests PREFIX Vboard_core TOP_MODULE tvr_board_core
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
-    VERILATOR_ARGS -Wall -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4
+    VERILATOR_ARGS -Wall --assert -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
   # The iCEBreaker build of the board (rtl/board/tvr_board_icebreaker.sv's parameters, the
   # UART at 4 clocks per bit): tvr_icebreaker_tests, test_uart_bridge.cpp with
@@ -71,7 +71,7 @@ if(_board_sim AND TARGET tvr_ref)
   target_compile_options(tvr_icebreaker_tests PRIVATE -Wno-unused-parameter)
   verilate(tvr_icebreaker_tests PREFIX Vboard_core TOP_MODULE tvr_board_core
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
-    VERILATOR_ARGS -Wall -GLanes=1 -GMemAddrW=16 -GMaxBpW=32 -GMaxBpH=32 -GMaxDimLog2=5
+    VERILATOR_ARGS -Wall --assert -GLanes=1 -GMemAddrW=16 -GMaxBpW=32 -GMaxBpH=32 -GMaxDimLog2=5
                    -GMaxOutstanding=4 -GHasShade=0 -GHasSlice=0 -GHasLeap=0 -GHasBilinear=0
                    -GHasEventCounters=0 -GHasComposite=0
                    -GVolDepth=${TVR_ICE_VOL_DEPTH} -GVolSinglePort=1'b1

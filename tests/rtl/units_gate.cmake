@@ -80,7 +80,7 @@ target_compile_options(tvr_gate_tests PRIVATE -Wno-unused-parameter)
 # The RTL of the same build, the reference the netlist is held to.
 verilate(tvr_gate_tests PREFIX Vboard_rtl TOP_MODULE tvr_board_core
   SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
-  VERILATOR_ARGS -Wall ${_gate_gparams}
+  VERILATOR_ARGS -Wall --assert ${_gate_gparams}
   OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 
 # ctest gate/board (only with TVR_GATE_BOARD=ON) runs the bench built above.

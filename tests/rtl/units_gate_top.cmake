@@ -50,7 +50,7 @@ target_link_libraries(tvr_gate_top_tests PRIVATE tvr_gate_top_netlist tvr_ref Ca
 target_compile_options(tvr_gate_top_tests PRIVATE -Wno-unused-parameter)
 verilate(tvr_gate_top_tests PREFIX Vgate_top_rtl TOP_MODULE tvr_top TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_gtop_rtl}
-  VERILATOR_ARGS -Wall ${_gtop_gparams} --x-assign unique --x-initial unique
+  VERILATOR_ARGS -Wall --assert ${_gtop_gparams} --x-assign unique --x-initial unique
   OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 
 add_test(NAME gate/top COMMAND tvr_gate_top_tests)

@@ -23,22 +23,22 @@ target_link_libraries(tvr_backend_tests PRIVATE tvr_ref Catch2::Catch2)
 # One verilated model per module; the parameters are the benches' (see each test file).
 if(warp IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_warp TOP_MODULE tvr_warp
-  VERILATOR_ARGS -Wall ${TVR_BACKEND_VLT} -GMaxBpW=64 -GMaxBpH=64
-  SOURCES ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
+  VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GMaxBpW=64 -GMaxBpH=64
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
 # The nearest-only warp of the small boards (HasBilinear = 0).
 verilate(tvr_backend_tests PREFIX Vtvr_warp_nearest TOP_MODULE tvr_warp
-  VERILATOR_ARGS -Wall ${TVR_BACKEND_VLT} -GMaxBpW=32 -GMaxBpH=32 -GHasBilinear=0
-  SOURCES ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
+  VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GMaxBpW=32 -GMaxBpH=32 -GHasBilinear=0
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
 endif()
 if(slice IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_slice TOP_MODULE tvr_slice
-  VERILATOR_ARGS -Wall ${TVR_BACKEND_VLT} -GLanes=4 -GMemAddrW=24 -GMaxOutstanding=8
-  SOURCES ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_slice.sv)
+  VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GLanes=4 -GMemAddrW=24 -GMaxOutstanding=8
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_slice.sv)
 endif()
 if(shade IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_shade TOP_MODULE tvr_shade
-  VERILATOR_ARGS -Wall ${TVR_BACKEND_VLT} -GLanes=4 -GMemAddrW=24 -GMaxBpW=64 -GMaxOutstanding=8
-  SOURCES ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_normalize.sv
+  VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GLanes=4 -GMemAddrW=24 -GMaxBpW=64 -GMaxOutstanding=8
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_normalize.sv
           ${TVR_ROOT}/rtl/tvr_shade_normal.sv ${TVR_ROOT}/rtl/tvr_shade_smooth.sv
           ${TVR_ROOT}/rtl/tvr_shade_phong.sv ${TVR_ROOT}/rtl/tvr_shade.sv)
 endif()
