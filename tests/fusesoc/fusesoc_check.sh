@@ -47,7 +47,7 @@ def flist(path):
             out.append(os.path.join(d, line))
     return out
 bad = []
-rtl = [n for n in names("rtl") if n.endswith(".sv")]
+rtl = [n for n in names("rtl") if n.endswith((".sv", ".svh"))]
 if rtl != flist("rtl/rtl.f"): bad.append("fileset rtl differs from rtl/rtl.f (order counts)")
 if names("board") != flist("rtl/board/board.f"): bad.append("fileset board differs from rtl/board/board.f")
 cpp = {n for n in names("testbench") if n.endswith(".cpp")}
