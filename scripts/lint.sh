@@ -159,7 +159,7 @@ if [ "$want_yosys" = 1 ]; then
   board_tops=(tvr_dvi_out tvr_sdram_ctrl tvr_sdram_arbiter tvr_brick_cache)
   rel_board=()
   for f in "${board_files[@]}"; do rel_board+=("$(rel "$f")"); done
-  bscript="read_verilog -sv ${rel_board[*]}; design -save read;"
+  bscript="read_verilog -sv ${rel_files[*]} ${rel_board[*]}; design -save read;"   # rtl.f first: its macros
   for t in "${board_tops[@]}"; do
     bp=""
     [ "$t" = tvr_brick_cache ] && bp=" -chparam IndexW 1 -chparam BrickW 4"
