@@ -11,16 +11,26 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+# As ref/CMakeLists.txt: DICOM through GDCM, NIfTI through libnifti2.
+find_package(GDCM REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
 
 set(_ref ${CMAKE_CURRENT_SOURCE_DIR}/../ref)
 set(_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 file(GLOB_RECURSE _ref_sources CONFIGURE_DEPENDS ${_ref}/src/*.cpp)
+# Without the OpenImageIO plugin (PNG is written without it): no target reads an image (the loader would fail
+# with a clear error if one did).
+list(REMOVE_ITEM _ref_sources ${_ref}/src/io/image_io_oiio.cpp)
+set_source_files_properties(${_ref}/src/io/image_io_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TVR_IMAGE_IO_PLUGIN_PATH=\"libtvr_image_io.so\";TVR_IMAGE_IO_PLUGIN_NAME=\"libtvr_image_io.so\"")
 add_library(tvr_ref_fuzz STATIC ${_ref_sources})
-target_include_directories(tvr_ref_fuzz PUBLIC ${_ref}/include ${GLM_INCLUDE_DIR})
-target_link_libraries(tvr_ref_fuzz PUBLIC PkgConfig::OIIO ZLIB::ZLIB Threads::Threads)
+target_include_directories(tvr_ref_fuzz PUBLIC ${_ref}/include ${GLM_INCLUDE_DIR}
+                           PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
+target_link_libraries(tvr_ref_fuzz PUBLIC ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS}
+                      gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} m)
 target_compile_options(tvr_ref_fuzz PUBLIC ${_san} PRIVATE -fsanitize=fuzzer-no-link)
 
 function(tvr_fuzz_target name source)
