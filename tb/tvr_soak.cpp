@@ -221,6 +221,7 @@ struct Outcome {
   bool pass = false;
   std::string what;  // PASS detail or the failure
   uint64_t cycles = 0;
+  tvr_tb::SimCounters counters;
 };
 
 // One frame: parse, render on both sides, compare.
@@ -240,6 +241,7 @@ Outcome run_frame(const std::vector<std::string>& args, std::map<std::string, st
   const tvr_tb::SimResult r = tvr_tb::sim_frame(cfg, *vol, sim);
   Outcome out;
   out.cycles = r.counters.cycles;
+  out.counters = r.counters;
   if (!r.failure.empty()) return out.what = r.failure, out;
   if (r.status & tvr::reg::kStatusError) return out.what = "the core ended the frame with error code " + std::to_string(r.error_code), out;
   const tvr::FrameResult ref = tvr::render_frame(cfg, *vol, 1);
@@ -305,6 +307,7 @@ int run(int argc, char** argv) {
 
   std::map<std::string, std::shared_ptr<tvr::Volume>> volumes;
   uint64_t failed = 0, cycles = 0;
+  uint64_t stalled_req = 0, stalled_rsp = 0, stalled_out = 0;  // frames that counted each stall cause
   const auto t0 = std::chrono::steady_clock::now();
   uint64_t done = 0;
   for (uint64_t i = 0; i < so.frames; ++i) {
@@ -319,6 +322,9 @@ int run(int argc, char** argv) {
     }
     ++done;
     cycles += out.cycles;
+    stalled_req += out.counters.stall_req > 0;
+    stalled_rsp += out.counters.stall_rsp > 0;
+    stalled_out += out.counters.stall_out > 0;
     std::printf("soak %llu/%llu seed %llu P=%u %s: %s (%s)\n", (unsigned long long)(i + 1), (unsigned long long)so.frames,
                 (unsigned long long)seed, lanes, out.pass ? "PASS" : "FAIL", out.what.c_str(), summary(args).c_str());
     if (!out.pass) {
@@ -335,6 +341,13 @@ int run(int argc, char** argv) {
               (unsigned long long)done, (unsigned long long)so.seed, (unsigned long long)(so.seed + done - 1),
               (unsigned long long)(done - failed), (unsigned long long)failed, minutes > 0 ? done / minutes : 0.0,
               done ? double(cycles) / done : 0.0);
+  std::printf("soak: stall causes counted (frames): request %llu, response %llu, output %llu\n",
+              (unsigned long long)stalled_req, (unsigned long long)stalled_rsp, (unsigned long long)stalled_out);
+  // A long soak that never stalls for one of the causes has not exercised its back-pressure.
+  if (done >= 100 && (!stalled_req || !stalled_rsp || !stalled_out)) {
+    std::printf("soak: FAIL: a stall cause was never counted in %llu frames\n", (unsigned long long)done);
+    return 1;
+  }
   return failed ? 1 : 0;
 }
 
