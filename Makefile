@@ -9,9 +9,10 @@ ENGINE   = data/engine.256x256x110
 BRAIN    = data/brain.256x256x109
 
 N       ?= 1000
+FUZZ_SECONDS ?= 120
 SEED    ?= $(shell date +%s)
 
-.PHONY: all build deps data test test-fast lint formal sim wave synth gate demo bench soak view help clean
+.PHONY: all build deps data test test-fast lint formal sim wave synth gate demo bench soak view fuzz help clean
 
 all: build
 
@@ -29,6 +30,7 @@ help:
 	@echo "make bench      cycle counts and software wall times, as tables"
 	@echo "make soak       N random frames (default 1000, SEED: default the time) on the RTL against the reference"
 	@echo "make view       the interactive viewer (tvr view) on the engine CT"
+	@echo "make fuzz       libFuzzer + ASan/UBSan on the readers, the TF parser and the command line (FUZZ_SECONDS each)"
 	@echo "Each target builds only the programs it runs."
 
 deps:
@@ -94,6 +96,10 @@ soak: data $(BUILD)/CMakeCache.txt
 view: data $(BUILD)/CMakeCache.txt
 	$(build_only) tvr tvr-view
 	$(TVR) view $(ENGINE) --azimuth 30 --elevation 20 --threshold 80 --shading phong
+
+fuzz:
+	@scripts/setup-deps.sh --fuzz
+	@scripts/fuzz.sh --seconds $(FUZZ_SECONDS) --build $(BUILD)-fuzz
 
 clean:
 	rm -rf $(BUILD)

@@ -23,9 +23,10 @@ done
 [ ${#targets[@]} -gt 0 ] || targets=(raw nrrd nhdr mha mhd den tf cli)
 
 echo "fuzz: building the targets in $build (clang++-14, -fsanitize=fuzzer,address,undefined)"
+mkdir -p "$build"
 cmake -S "$root/fuzz" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 > "$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log"; exit 1; }
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 > "$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") > "$build/build.log" 2>&1 ||
   { tail -40 "$build/build.log"; exit 1; }
 rm -rf "$build/seeds"
