@@ -509,6 +509,7 @@ module tvr_leap_traverser #(
     logic [15:0] s1_bm_lo_q, s1_bm_hi_q;
     logic        s2_static_empty_q;   // firsthit / average / composite: both bricks empty
     logic [7:0]  s2_mm_q;             // MIP: the larger max; MinIP: the smaller min
+    logic [7:0]  s2_bound_q;          // MIP: the smaller min; MinIP: the larger max
 
     assign g_seg = {g_kind, g_s_q, g_n, g_ta_q, g_tb_q, g_bundle_q, g_i_lo_q, g_j_q, g_alive_q, g_last_q};
 
@@ -656,7 +657,7 @@ module tvr_leap_traverser #(
     // Stage 1 -> 2: data-only emptiness of both bricks (composite: nz[min] read here, compared
     // with max in the walker).
     logic       s1_static_empty;
-    logic [7:0] s1_mm;
+    logic [7:0] s1_mm, s1_bound;
     always_comb begin
       logic [7:0] mn_lo, mx_lo, mn_hi, mx_hi;
       logic e_lo, e_hi;
@@ -677,8 +678,13 @@ module tvr_leap_traverser #(
         end
       endcase
       s1_static_empty = e_lo && e_hi;
-      if (cfg_i.mode == tvr_pkg::ModeMip) s1_mm = (mx_lo > mx_hi) ? mx_lo : mx_hi;
-      else                                s1_mm = (mn_lo < mn_hi) ? mn_lo : mn_hi;
+      if (cfg_i.mode == tvr_pkg::ModeMip) begin
+        s1_mm    = (mx_lo > mx_hi) ? mx_lo : mx_hi;
+        s1_bound = (mn_lo < mn_hi) ? mn_lo : mn_hi;
+      end else begin
+        s1_mm    = (mn_lo < mn_hi) ? mn_lo : mn_hi;
+        s1_bound = (mx_lo > mx_hi) ? mx_lo : mx_hi;
+      end
     end
 
     logic [7:0] s2_mx_lo_q, s2_mx_hi_q;
@@ -688,6 +694,7 @@ module tvr_leap_traverser #(
         s2_q              <= s1_q;
         s2_static_empty_q <= s1_static_empty;
         s2_mm_q           <= s1_mm;
+        s2_bound_q        <= s1_bound;
         s2_mx_lo_q        <= s1_bm_lo_q[15:8];
         s2_mx_hi_q        <= s1_bm_hi_q[15:8];
         s2_nz_lo_q        <= nz_lo_q[s1_bm_lo_q[7:0]];
@@ -733,12 +740,19 @@ module tvr_leap_traverser #(
       mask = in_vol & ~lane_done;
     end
 
-    // MIP / MinIP: every lane against both bricks (s2_mm_q), with its running max / min.
+    // MIP / MinIP: every lane against both bricks (s2_mm_q), with its running max / min: the
+    // larger (smaller) of the compositor's, a memory latency late, and the walker's own bound
+    // own_q. A lane that took a sample in a run has a running max >= the smaller min (MIP;
+    // MinIP: a running min <= the larger max) of the run's two bricks, so own_q never passes
+    // the lane's true running max / min and a leap it allows leaves the pixel as it is.
     logic [Lanes-1:0] lane_blocks;
+    logic [Lanes*8-1:0] own_q;   // per lane; updated below, from the beats taken
     for (genvar l = 0; l < Lanes; l++) begin : g_lane_empty
-      logic [7:0] run_max, run_min;
-      assign run_max = fb_match ? fb_max_i[l*8 +: 8] : 8'd0;
-      assign run_min = fb_match ? fb_min_i[l*8 +: 8] : 8'd255;
+      logic [7:0] run_max, run_min, fb_mx, fb_mn;
+      assign fb_mx   = fb_match ? fb_max_i[l*8 +: 8] : 8'd0;
+      assign fb_mn   = fb_match ? fb_min_i[l*8 +: 8] : 8'd255;
+      assign run_max = (fb_mx > own_q[l*8 +: 8]) ? fb_mx : own_q[l*8 +: 8];
+      assign run_min = (fb_mn < own_q[l*8 +: 8]) ? fb_mn : own_q[l*8 +: 8];
       assign lane_blocks[l] = (cfg_i.mode == tvr_pkg::ModeMip) ? (s2_mm_q > run_max) : (s2_mm_q < run_min);
     end
     logic run_empty;
@@ -786,8 +800,22 @@ module tvr_leap_traverser #(
         end
       end
     end
-    assign dec_fire = dec_valid && dec_ready;
-    assign abort    = dec_fire && early;
+    assign dec_fire  = dec_valid && dec_ready;
+    assign abort     = dec_fire && early;
+
+    // own_q: from "nothing seen" at each bundle's END, then the bound of every run a lane samples
+    // (a run's lanes are all inside its two bricks; a single step's need not be).
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) own_q <= '0;
+      else for (int unsigned l = 0; l < Lanes; l++) begin
+        if (prep_i || (dec_fire && dec_beat.kind == tvr_pkg::BeatEnd))
+          own_q[l*8 +: 8] <= (cfg_i.mode == tvr_pkg::ModeMip) ? 8'd0 : 8'd255;
+        else if (dec_fire && dec_beat.kind == tvr_pkg::BeatSample && s2_q.kind == SegRun && dec_mask[l]) begin
+          if (cfg_i.mode == tvr_pkg::ModeMip) own_q[l*8 +: 8] <= (s2_bound_q > own_q[l*8 +: 8]) ? s2_bound_q : own_q[l*8 +: 8];
+          else                                own_q[l*8 +: 8] <= (s2_bound_q < own_q[l*8 +: 8]) ? s2_bound_q : own_q[l*8 +: 8];
+        end
+      end
+    end
 
     // The head segment leaves: stale; END / early END / LEAP beat taken; a step (or a run's last
     // step) taken or skipped (no lane to sample).
