@@ -55,9 +55,12 @@ class SimRun {
         r.read_back.push_back(axil_read(a, &slverr));
         r.read_back_slverr.push_back(slverr);
       }
-      const bool leaping = cfg_.op == tvr::Op::Render && cfg_.leap && (features_ & tvr::reg::kFeatureLeap);
+      // A leaping frame needs the brick map: built from the volume writes where the core has
+      // leaping, else by CTRL.SCAN (which a core without leaping refuses with error 8).
+      const bool wants_map = cfg_.op == tvr::Op::Render && cfg_.leap;
+      const bool leaping = wants_map && (features_ & tvr::reg::kFeatureLeap);
       if (leaping && opt_.volume_writes && cfg_.validate().empty()) write_volume();
-      else if (leaping && opt_.scan_first) scan();
+      else if (wants_map && opt_.scan_first) scan();
       frame(r);
       for (const tvr::Volume& v : opt_.reloads) {
         if (!failure_.empty()) break;
