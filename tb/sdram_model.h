@@ -3,9 +3,11 @@
 // the data and records a fault for every violated timing, illegal command or missed refresh; a
 // bench fails its run when faults() is not empty. Header only.
 //
-// Timings (SdramTiming): for each parameter the slowest of the 256 Mb x16 parts a ULX3S carries
-// or that are sold as its replacement (ISSI IS42S16160, Micron MT48LC16M16A2 -75, Alliance
-// AS4C16M16SA -7), so a controller that passes here meets each of them.
+// Timings (SdramTiming): for each parameter the slower of the AC tables of two 256 Mb x16
+// parts sold for this socket, Micron MT48LC16M16A2 (-75) and Alliance AS4C16M16SA (-7); the
+// IS42S16160 data sheet gives the same organisation (8192 refreshes / 64 ms, CAS latency 2 or
+// 3, bursts 1..8 and full page), its AC table was not at hand. A controller that passes here
+// meets both tables.
 //
 // Protocol, per rising clock edge n (tick()): the command pins (CS#, RAS#, CAS#, WE#, BA, A,
 // DQM) and the controller's DQ output and its enable, as sampled at that edge. Read data:
