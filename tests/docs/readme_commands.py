@@ -4,7 +4,8 @@ unnoticed. Every line of a fenced block (``` ... ```) in a tracked README.md tha
 program of the project is one of:
 
   example   a command without placeholders: run verbatim (binaries from --bin, data/ linked to
-            the volumes, outputs into a scratch directory); it must exit 0 and write its --out
+            the volumes, outputs into a scratch directory); it must exit 0 and write its --out;
+            `tvr view` runs headless (Xvfb) with --screenshot and --frames 1 added
   synopsis  a usage line with placeholders (SOURCE, FILE, [..], a|b): every --flag it names
             must be in that program's --help
   make      `make TARGET`: TARGET must be a rule of the Makefile (not run: the demo and the
@@ -133,7 +134,13 @@ for readme in readmes:
                 report(not unknown, where, "synopsis", text, "not in %s --help: %s" % (prog, unknown) if unknown else "")
                 continue
             argv = [aliases[prog]] + shlex.split(text)[1:]
-            outs = [argv[i + 1] for i, a in enumerate(argv[:-1]) if a in ("--out", "--depth-out", "--base-plane-out")]
+            if argv[1:2] == ["view"]:
+                # The window runs headless under Xvfb and must write a screenshot of one frame.
+                argv += ["--screenshot", "out/view-%d.png" % n, "--frames", "1"]
+                if not os.environ.get("DISPLAY"):
+                    argv = ["xvfb-run", "-a"] + argv
+            outs = [argv[i + 1] for i, a in enumerate(argv[:-1])
+                    if a in ("--out", "--depth-out", "--base-plane-out", "--screenshot")]
             for o in outs:
                 if os.path.exists(os.path.join(scratch, o)):
                     os.remove(os.path.join(scratch, o))
