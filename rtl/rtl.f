@@ -11,6 +11,8 @@ tvr_pkg.sv
 tvr_fifo.sv
 tvr_fifo_ram.sv
 tvr_skid.sv
+// block RAM
+tvr_ram_1r1w.sv
 // ray-casting datapath
 tvr_template_gen.sv
 tvr_ray_dispatch.sv
@@ -22,7 +24,9 @@ tvr_div_pipe.sv
 tvr_compositor.sv
 tvr_raycaster.sv
 // shading, warp, slice
+tvr_line_ring.sv
 tvr_normalize.sv
+tvr_shade_gradient.sv
 tvr_shade_normal.sv
 tvr_shade_smooth.sv
 tvr_shade_phong.sv

@@ -128,12 +128,30 @@ package tvr_pkg;
     logic signed [31:0] slice_tx, slice_ty, slice_tz;
   } cfg_t;
 
+  // Widths of the records, derived from their fields (Yosys 0.23 has no $bits of a type;
+  // a drift between a record and its width is a WIDTH lint error where both meet).
+  localparam int unsigned HitW      = 9;                        // hit_a, hit_b, hit_k
+  localparam int unsigned BpPixelW  = 32 + 16 + 3 * HitW;       // bp_pixel_t
+  localparam int unsigned NormalW   = 3 * 16;                   // normal_t
+  localparam int unsigned ShadeRecW = BpPixelW + NormalW;       // shade_rec_t
+
   // One base-plane pixel (compositor -> shade -> warp).
   typedef struct packed {
     logic [31:0] rgba;    // a in 31:24, b 23:16, g 15:8, r 7:0
     logic [15:0] depth;   // step s of the hit, 16'hFFFF: none
-    logic [8:0]  hit_a, hit_b, hit_k;
+    logic [HitW-1:0] hit_a, hit_b, hit_k;
   } bp_pixel_t;
+
+  // A unit normal, Q1.14 per component, in the (a, b, k) frame.
+  typedef struct packed {
+    logic signed [15:0] k, b, a;
+  } normal_t;
+
+  // One pixel between the shading stages: the base-plane pixel and its normal (0: no hit).
+  typedef struct packed {
+    bp_pixel_t px;
+    normal_t   n;
+  } shade_rec_t;
 
   // LUT write (csr -> stages); one word per beat.
   typedef struct packed {

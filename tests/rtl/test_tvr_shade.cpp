@@ -2,7 +2,8 @@
 // a sphere phantom and of random volumes (hits from a straight scan along z), random height
 // fields with holes and depth jumps; polygon and gradient normals, smoothing off / 3 / 5,
 // anisotropic scales, random light and view; P-bank memory with random latency and ready,
-// random back-pressure on both streams; every output pixel compared (rgba, depth, hit).
+// random back-pressure on both streams; every output pixel compared (rgba, depth, hit); without
+// stalls, polygon frames at one pixel per cycle.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -184,7 +185,13 @@ void check(const tvr::FrameConfig& cfg, const tvr::BasePlaneImage& bp, const tvr
            double stall, uint32_t seed) {
   tvr::BasePlaneImage ref = bp;
   tvr::Shade(cfg).run(ref, vol);
-  compare(run_rtl(cfg, bp, vol, latency, stall, seed), ref);
+  uint64_t cycles = 0;
+  compare(run_rtl(cfg, bp, vol, latency, stall, seed, &cycles), ref);
+  // Polygon normals without stalls: one pixel per cycle; each window stage walks (w + H)(h + H)
+  // positions (H = 1, 2) and the stages overlap, so a frame is the smoothing ring's walk plus
+  // the pipeline's fill (about 60 cycles).
+  if (stall == 0.0 && cfg.normals == tvr::NormalMethod::Polygon)
+    CHECK(cycles <= uint64_t(bp.w + 2) * (bp.h + 2) + 2 * (bp.w + 2) + 80);
 }
 
 }  // namespace

@@ -38,8 +38,9 @@ endif()
 if(shade IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_shade TOP_MODULE tvr_shade
   VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GLanes=4 -GMemAddrW=24 -GMaxBpW=64 -GMaxOutstanding=8
-  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_normalize.sv
-          ${TVR_ROOT}/rtl/tvr_shade_normal.sv ${TVR_ROOT}/rtl/tvr_shade_smooth.sv
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_skid.sv
+          ${TVR_ROOT}/rtl/tvr_ram_1r1w.sv ${TVR_ROOT}/rtl/tvr_line_ring.sv ${TVR_ROOT}/rtl/tvr_normalize.sv
+          ${TVR_ROOT}/rtl/tvr_shade_gradient.sv ${TVR_ROOT}/rtl/tvr_shade_normal.sv ${TVR_ROOT}/rtl/tvr_shade_smooth.sv
           ${TVR_ROOT}/rtl/tvr_shade_phong.sv ${TVR_ROOT}/rtl/tvr_shade.sv)
 endif()
 
