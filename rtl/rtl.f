@@ -31,6 +31,7 @@ tvr_shade_normal.sv
 tvr_shade_smooth.sv
 tvr_shade_phong.sv
 tvr_shade.sv
+tvr_raster_walk.sv
 tvr_warp.sv
 tvr_slice.sv
 // registers, memory sharing, top

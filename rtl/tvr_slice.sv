@@ -1,7 +1,7 @@
 // tvr_slice: an oblique slice of the volume, nearest or trilinear (ref/README.md section 10).
 //   Twin of tvr::slice_image (ref/include/tvr/slice.h, ref/src/model/slice.cpp).
-//   Walks the viewport with p = O + x*S + y*T per axis in 48-bit accumulators (exact for any
-//   int32 Q15.16 values), issues one tap per cycle (nearest: 1 tap of weight 2^24, trilinear:
+//   Walks the viewport (tvr_raster_walk) with p = O + x*S + y*T per axis in 48-bit accumulators
+//   (exact for any int32 Q15.16 values), issues one tap per cycle (nearest: 1 tap of weight 2^24, trilinear:
 //   8 taps) to the P-bank memory client (bank (x+y+z) mod P, address of section 6); taps
 //   outside the volume read 0 without a request. A tag FIFO keeps the taps in issue order; per
 //   bank response FIFOs (MaxOutstanding deep, the in-flight bound) take the in-order answers.
@@ -38,13 +38,23 @@ module tvr_slice #(
   state_e state_q;
 
   // ---------------------------------------------------------------- walk
-  logic signed [47:0] px_q, py_q, pz_q, prx_q, pry_q, prz_q;  // pixel, row start
-  logic [9:0] x_q, y_q;
-  logic [2:0] tap_q;
-  logic       last_x, last_y, last_tap, tap_fire;
+  logic signed [47:0] px_q, py_q, pz_q;   // the pixel's p
+  logic [3*48-1:0]    coord;
+  logic [9:0]         walk_x, walk_y;
+  logic [2:0]         tap_q;
+  logic               first, last_x, last_px, last_tap, tap_fire;
 
-  assign last_x   = (32'(x_q) == {16'd0, cfg_i.out_w} - 32'd1);
-  assign last_y   = (32'(y_q) == {16'd0, cfg_i.out_h} - 32'd1);
+  tvr_raster_walk #(.Axes(3), .AccW(48)) u_walk (
+    .clk_i, .rst_ni, .out_w_i (cfg_i.out_w), .out_h_i (cfg_i.out_h),
+    .origin_i ({cfg_i.slice_oz, cfg_i.slice_oy, cfg_i.slice_ox}),
+    .dx_i ({cfg_i.slice_sz, cfg_i.slice_sy, cfg_i.slice_sx}),
+    .dy_i ({cfg_i.slice_tz, cfg_i.slice_ty, cfg_i.slice_tx}),
+    .load_i (state_q == StIdle && start_i), .step_i (tap_fire && last_tap),
+    .coord_o (coord), .x_o (walk_x), .y_o (walk_y), .first_o (first), .last_x_o (last_x), .last_o (last_px)
+  );
+  assign px_q = coord[0 +: 48];
+  assign py_q = coord[48 +: 48];
+  assign pz_q = coord[96 +: 48];
   assign last_tap = !cfg_i.trilinear || (tap_q == 3'd7);
 
   // Tap coordinates: nearest rounds, trilinear floors and adds the tap's corner bit.
@@ -117,7 +127,7 @@ module tvr_slice #(
       mc_req_addr_o[b*MemAddrW +: MemAddrW] = addr_full[MemAddrW-1:0];
     end
   end
-  assign tag_in = {last_x && last_y, last_x, (x_q == 10'd0) && (y_q == 10'd0),
+  assign tag_in = {last_px, last_x, first,
                    !cfg_i.trilinear || (tap_q == 3'd0), last_tap, tap_in, bank, weight};
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -198,8 +208,6 @@ module tvr_slice #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q <= StIdle;
-      x_q     <= '0;
-      y_q     <= '0;
       tap_q   <= '0;
       done_o  <= 1'b0;
     end else begin
@@ -208,23 +216,13 @@ module tvr_slice #(
         StIdle: begin
           if (start_i) begin
             state_q <= StRun;
-            x_q     <= '0;
-            y_q     <= '0;
             tap_q   <= '0;
           end
         end
         StRun: begin
           if (tap_fire) begin
             tap_q <= last_tap ? 3'd0 : tap_q + 3'd1;
-            if (last_tap) begin
-              if (last_x) begin
-                x_q <= '0;
-                y_q <= y_q + 10'd1;
-                if (last_y) state_q <= StIdle;
-              end else begin
-                x_q <= x_q + 10'd1;
-              end
-            end
+            if (last_tap && last_px) state_q <= StIdle;
           end
         end
         default: state_q <= StIdle;
@@ -232,33 +230,9 @@ module tvr_slice #(
     end
   end
 
-  always_ff @(posedge clk_i) begin
-    if (state_q == StIdle && start_i) begin
-      px_q  <= 48'(cfg_i.slice_ox);
-      py_q  <= 48'(cfg_i.slice_oy);
-      pz_q  <= 48'(cfg_i.slice_oz);
-      prx_q <= 48'(cfg_i.slice_ox);
-      pry_q <= 48'(cfg_i.slice_oy);
-      prz_q <= 48'(cfg_i.slice_oz);
-    end else if (tap_fire && last_tap) begin
-      if (last_x) begin
-        px_q  <= prx_q + 48'(cfg_i.slice_tx);
-        py_q  <= pry_q + 48'(cfg_i.slice_ty);
-        pz_q  <= prz_q + 48'(cfg_i.slice_tz);
-        prx_q <= prx_q + 48'(cfg_i.slice_tx);
-        pry_q <= pry_q + 48'(cfg_i.slice_ty);
-        prz_q <= prz_q + 48'(cfg_i.slice_tz);
-      end else begin
-        px_q <= px_q + 48'(cfg_i.slice_sx);
-        py_q <= py_q + 48'(cfg_i.slice_sy);
-        pz_q <= pz_q + 48'(cfg_i.slice_sz);
-      end
-    end
-  end
-
   // Unused: the other configuration fields, cell status outputs (credits bound every FIFO).
   logic unused;
-  assign unused = ^{cfg_i, xyz_sum, rx[15:0], ry[15:0], rz[15:0], qx[31:8], qy[31:8], qz[31:8], wxyz[26:25],
+  assign unused = ^{cfg_i, walk_x, walk_y, xyz_sum, rx[15:0], ry[15:0], rz[15:0], qx[31:8], qy[31:8], qz[31:8], wxyz[26:25],
                     addr_full, tag_count, tag_full, tag_empty, rsp_in_ready, rsp_full, rsp_empty,
                     ofifo_count, ofifo_full, ofifo_empty, acc_round[23:0]};
   logic [OutW*Lanes-1:0] unused_cnt;

@@ -226,10 +226,8 @@ TEST_CASE("tvr_warp: nearest and bilinear equal the reference", "[rtl]") {
     const auto ref = tvr::warp_image(cfg, bp);
     const auto rtl = run_rtl<Vtvr_warp>(cfg, bp, iter < 4 ? 0.0 : 0.4, 100 + iter);
     compare(rtl.img, ref);
-    if (iter < 4) {  // no back-pressure: 1 cycle per pixel (nearest), 4 (bilinear), plus loading
-      const double per_px = cfg.bilinear ? 4 : 1;
-      CHECK(rtl.cycles <= bp.px.size() + per_px * cfg.out_w * cfg.out_h + 8);
-    }
+    if (iter < 4)  // no back-pressure: 1 cycle per pixel, nearest or bilinear, plus at most the load
+      CHECK(rtl.cycles <= bp.px.size() + cfg.out_w * cfg.out_h + 8);
   }
 }
 
@@ -246,6 +244,23 @@ TEST_CASE("tvr_warp: identity map reproduces the base plane", "[rtl]") {
       REQUIRE(rtl.img.rgba[i] == bp.px[i].rgba);
       REQUIRE(rtl.img.depth[i] == bp.px[i].depth);
     }
+  }
+}
+
+TEST_CASE("tvr_warp: the walk overlaps the loading where the map allows", "[rtl]") {
+  // Identity map, no back-pressure: viewport row y needs base-plane rows up to y (+1 when
+  // bilinear), so the warp follows the input a row behind and a frame costs about the load
+  // plus one row, not the load plus the whole viewport as in a warp that waits for the plane.
+  std::mt19937 rng(6);
+  tvr::FrameConfig cfg;
+  cfg.bp_w = cfg.out_w = 40;
+  cfg.bp_h = cfg.out_h = 30;
+  const auto bp = random_bp(rng, 40, 30);
+  for (bool bilinear : {false, true}) {
+    cfg.bilinear = bilinear;
+    const auto rtl = run_rtl<Vtvr_warp>(cfg, bp, 0.0, 3);
+    compare(rtl.img, tvr::warp_image(cfg, bp));
+    CHECK(rtl.cycles <= bp.px.size() + 3 * cfg.out_w + 10);
   }
 }
 

@@ -24,16 +24,19 @@ target_link_libraries(tvr_backend_tests PRIVATE tvr_ref Catch2::Catch2)
 if(warp IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_warp TOP_MODULE tvr_warp
   VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GMaxBpW=64 -GMaxBpH=64
-  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_ram_1r1w.sv
+          ${TVR_ROOT}/rtl/tvr_raster_walk.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
 # The nearest-only warp of the small boards (HasBilinear = 0).
 verilate(tvr_backend_tests PREFIX Vtvr_warp_nearest TOP_MODULE tvr_warp
   VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GMaxBpW=32 -GMaxBpH=32 -GHasBilinear=0
-  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_ram_1r1w.sv
+          ${TVR_ROOT}/rtl/tvr_raster_walk.sv ${TVR_ROOT}/rtl/tvr_warp.sv)
 endif()
 if(slice IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_slice TOP_MODULE tvr_slice
   VERILATOR_ARGS -Wall --assert ${TVR_BACKEND_VLT} -GLanes=4 -GMemAddrW=24 -GMaxOutstanding=8
-  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_slice.sv)
+  SOURCES ${TVR_ROOT}/rtl/tvr_assert.svh ${TVR_ROOT}/rtl/tvr_pkg.sv ${TVR_ROOT}/rtl/tvr_fifo.sv ${TVR_ROOT}/rtl/tvr_raster_walk.sv
+          ${TVR_ROOT}/rtl/tvr_slice.sv)
 endif()
 if(shade IN_LIST TVR_BACKEND_UNITS)
 verilate(tvr_backend_tests PREFIX Vtvr_shade TOP_MODULE tvr_shade
