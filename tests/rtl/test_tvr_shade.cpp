@@ -190,7 +190,7 @@ void check(const tvr::FrameConfig& cfg, const tvr::BasePlaneImage& bp, const tvr
   // Polygon normals without stalls: one pixel per cycle; each window stage walks (w + H)(h + H)
   // positions (H = 1, 2) and the stages overlap, so a frame is the smoothing ring's walk plus
   // the pipeline's fill (about 60 cycles).
-  if (stall == 0.0 && cfg.normals == tvr::NormalMethod::Polygon)
+  if (stall == 0.0 && cfg.normals == tvr::NormalMethod::PolygonSum)
     CHECK(cycles <= uint64_t(bp.w + 2) * (bp.h + 2) + 2 * (bp.w + 2) + 80);
 }
 
