@@ -83,7 +83,7 @@ demo: data
 	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/demo.sh $(BUILD) $(OUT)
 
 bench: data $(BUILD)/CMakeCache.txt
-	$(build_only) tvr tvr-sim tvr-sim-p1 tvr-sim-lite
+	$(build_only) tvr tvr-sim tvr-sim-p1 tvr-sim-p8 tvr-sim-lite
 	@if cmake --build $(BUILD) --target help | grep -qw volpack_bench; then $(build_only) volpack_bench; fi
 	@scripts/bench.sh $(BUILD)
 
