@@ -71,6 +71,22 @@ struct SdramPins {
   bool dq_oe = false;  // the controller drives DQ
 };
 
+// The pins a Verilated model with tvr_sdram_ctrl's sdram_*_o ports drives.
+template <class Model>
+SdramPins sdram_pins_of(const Model& m) {
+  SdramPins p;
+  p.cs_n = m.sdram_cs_n_o;
+  p.ras_n = m.sdram_ras_n_o;
+  p.cas_n = m.sdram_cas_n_o;
+  p.we_n = m.sdram_we_n_o;
+  p.ba = m.sdram_ba_o;
+  p.a = m.sdram_a_o;
+  p.dqm = m.sdram_dqm_o;
+  p.dq = m.sdram_dq_o;
+  p.dq_oe = m.sdram_dq_oe_o;
+  return p;
+}
+
 class SdramModel {
  public:
   static constexpr int kBanks = 4, kRows = 8192, kCols = 512;

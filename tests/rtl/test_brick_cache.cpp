@@ -233,17 +233,7 @@ TEST_CASE("brick_cache: filled through tvr_sdram_ctrl from the data-sheet SDRAM 
     m->sdram_dq_i = chip.dq_for_edge(chip.edge());
     m->clk_i = 0;
     m->eval();
-    tvr_tb::SdramPins pins;
-    pins.cs_n = m->sdram_cs_n_o;
-    pins.ras_n = m->sdram_ras_n_o;
-    pins.cas_n = m->sdram_cas_n_o;
-    pins.we_n = m->sdram_we_n_o;
-    pins.ba = m->sdram_ba_o;
-    pins.a = m->sdram_a_o;
-    pins.dqm = m->sdram_dqm_o;
-    pins.dq = m->sdram_dq_o;
-    pins.dq_oe = m->sdram_dq_oe_o;
-    chip.tick(pins);
+    chip.tick(tvr_tb::sdram_pins_of(*m));
     for (int p = 0; p < kLanes; ++p) {
       Bank& b = bank[size_t(p)];
       if (get_bits(m->rsp_valid_o, p, 1)) {

@@ -29,9 +29,11 @@
 using tvr_tb::SdramFault;
 using tvr_tb::SdramModel;
 using tvr_tb::SdramPins;
+using tvr_tb::sdram_pins_of;
 using tvr_tb::SdramTiming;
 
 namespace {
+
 
 // ---- 1. hand-written sequences (100 MHz: 10 ns per edge) ----
 struct Seq {
@@ -292,16 +294,7 @@ TrafficStats run_traffic(const SdramTiming& t, uint64_t cycles, uint32_t seed, b
     m->clk_i = 0;
     m->eval();
 
-    SdramPins p;
-    p.cs_n = m->sdram_cs_n_o;
-    p.ras_n = m->sdram_ras_n_o;
-    p.cas_n = m->sdram_cas_n_o;
-    p.we_n = m->sdram_we_n_o;
-    p.ba = m->sdram_ba_o;
-    p.a = m->sdram_a_o;
-    p.dqm = m->sdram_dqm_o;
-    p.dq = m->sdram_dq_o;
-    p.dq_oe = m->sdram_dq_oe_o;
+    const SdramPins p = sdram_pins_of(*m);
     REQUIRE(m->sdram_cke_o == 1);
     chip.tick(p);
 
@@ -441,16 +434,7 @@ TEST_CASE("sdram_arbiter: three clients onto one controller, random traffic, no 
     m->sdram_dq_i = chip.dq_for_edge(chip.edge());
     m->clk_i = 0;
     m->eval();
-    SdramPins p;
-    p.cs_n = m->sdram_cs_n_o;
-    p.ras_n = m->sdram_ras_n_o;
-    p.cas_n = m->sdram_cas_n_o;
-    p.we_n = m->sdram_we_n_o;
-    p.ba = m->sdram_ba_o;
-    p.a = m->sdram_a_o;
-    p.dqm = m->sdram_dqm_o;
-    p.dq = m->sdram_dq_o;
-    p.dq_oe = m->sdram_dq_oe_o;
+    const SdramPins p = sdram_pins_of(*m);
     chip.tick(p);
     int granted = 0;
     for (int k = 0; k < 3; ++k) {
