@@ -40,6 +40,7 @@ mkdir -p "$dir"
 res="$dir/result.txt"
 : > "$res"
 kv "$res" order 1
+kv "$res" top "$top"
 kv "$res" target "iCE40 ${device^^}"
 kv "$res" config "$cfg"
 kv "$res" lanes "$lanes"

@@ -5,13 +5,19 @@
   synth_report.py table RESULTS_DIR [CYCLES_TXT]           print the table of every result.txt
 
 Resource counts come from Yosys `stat -json` after technology mapping; fmax and the critical
-path from nextpnr's log. Frames/s = fmax / cycles of the engine CT frame, read from the file the
-benchmark writes; when that file or the entry is missing the table says so.
+path from nextpnr's log: its delay (logic + routing), and the modules its cells are in, from the
+start register to the end register (a cell's hierarchical name, e.g.
+u_system.u_core.u_raycaster.u_compositor.g_lane[1].x_q, walked down the instances that the RTL
+of rtl/ and rtl/board/ declares, from the board top named in result.txt: top=...).
+Frames/s = fmax / cycles of the engine CT frame, read from the file the benchmark writes; when
+that file or the entry is missing the table says so.
 """
 import json
 import os
 import re
 import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # Yosys cell types per family: LUTs (carry cells count as the LUTs they occupy), FFs, RAMs, DSPs.
 FAMILIES = {
@@ -94,6 +100,88 @@ def parse_pnr(log_path):
     return fmax, target, crit
 
 
+def instances(text):
+    """[(module type, instance name)] of the instances `type [#(...)] u_name (` in SV text."""
+    text = re.sub(r"//[^\n]*", "", text)
+    out = []
+    for m in re.finditer(r"\b(u_\w+)\s*\(", text):
+        i = m.start() - 1
+        while i >= 0 and text[i].isspace():
+            i -= 1
+        if i >= 0 and text[i] == ")":   # a parameter list: #( ... ), skipped backwards
+            depth = 0
+            while i >= 0:
+                if text[i] == ")":
+                    depth += 1
+                elif text[i] == "(":
+                    depth -= 1
+                    if depth == 0:
+                        break
+                i -= 1
+            i -= 1
+            while i >= 0 and text[i].isspace():
+                i -= 1
+            if i < 0 or text[i] != "#":
+                continue
+            i -= 1
+            while i >= 0 and text[i].isspace():
+                i -= 1
+        j = i
+        while j >= 0 and (text[j].isalnum() or text[j] == "_"):
+            j -= 1
+        if text[j + 1:i + 1]:
+            out.append((text[j + 1:i + 1], m.group(1)))
+    return out
+
+
+def hierarchy(rtl_dirs):
+    """{(parent module, instance name): child module} of every file MODULE.sv in rtl_dirs."""
+    table = {}
+    for d in rtl_dirs:
+        if not os.path.isdir(d):
+            continue
+        for name in sorted(os.listdir(d)):
+            if name.endswith(".sv"):
+                with open(os.path.join(d, name), errors="replace") as f:
+                    for typ, inst in instances(f.read()):
+                        table[(name[:-3], inst)] = typ
+    return table
+
+
+def cell_module(cell, top, table):
+    """The module holding a netlist cell, from its hierarchical name (generate blocks and the
+    cell's own name are the components that name no instance)."""
+    cur = top
+    for comp in cell.lstrip("\\").split("."):
+        child = table.get((cur, comp))
+        if child is not None:
+            cur = child
+    return cur
+
+
+def path_cells(crit):
+    """Cells of a critical path report, in order: the source, then every sink."""
+    cells = []
+    for line in crit:
+        m = re.search(r"\b(Source|Sink)\s+(\S+)", line)
+        if m:
+            cells.append(m.group(2).rsplit(".", 1)[0])   # drop the port
+    return cells
+
+
+def path_summary(crit, top, table):
+    """(start module, end module, modules passed in order, delay ns, logic ns, routing ns)."""
+    mods = [cell_module(c, top, table) for c in path_cells(crit)]
+    seq = [m for i, m in enumerate(mods) if i == 0 or m != mods[i - 1]]
+    logic = routing = None
+    for line in crit:
+        m = re.search(r"([\d.]+) ns logic, ([\d.]+) ns routing", line)
+        if m:
+            logic, routing = float(m.group(1)), float(m.group(2))
+    total = logic + routing if logic is not None else None
+    return (mods[0] if mods else None, mods[-1] if mods else None, seq, total, logic, routing)
+
+
 def cmd_result(out_dir, family, stat_json, pnr_log=None):
     res = {}
     path = os.path.join(out_dir, "result.txt")
@@ -114,6 +202,18 @@ def cmd_result(out_dir, family, stat_json, pnr_log=None):
     if crit:
         with open(os.path.join(out_dir, "critical_path.txt"), "w") as f:
             f.write("\n".join(crit) + "\n")
+        top = res.get("top")
+        if top:
+            table = hierarchy([os.path.join(ROOT, "rtl"), os.path.join(ROOT, "rtl", "board")])
+            start, end, seq, total, logic, routing = path_summary(crit, top, table)
+            if start:
+                res["crit_from"] = start
+                res["crit_to"] = end
+                res["crit_modules"] = " > ".join(seq)
+            if total is not None:
+                res["crit_ns"] = "%.2f" % total
+                res["crit_logic_ns"] = "%.2f" % logic
+                res["crit_routing_ns"] = "%.2f" % routing
     write_kv(path, res)
 
 
@@ -161,7 +261,7 @@ def cmd_table(results_dir, cycles_txt=None):
     rows.sort(key=lambda r: (r.get("order", "9"), r.get("target", ""), r.get("config", "")))
     cycles = engine_cycles(cycles_txt)
     head = ["target", "configuration", "LUTs", "FFs", "BRAMs", "DSPs", "fmax / constraint",
-            "engine CT frames/s", "status"]
+            "critical path (start -> end module)", "engine CT frames/s", "status"]
     table = []
     for r in rows:
         fmax = r.get("fmax_mhz")
@@ -188,8 +288,14 @@ def cmd_table(results_dir, cycles_txt=None):
             brams = "%s x %s" % (brams, r["bram_unit"])
             if r.get("sprams"):
                 brams += " + %s x SPRAM 256 Kb" % r["sprams"]
+        crit = "-"
+        if r.get("crit_from"):
+            crit = "%s -> %s" % (r["crit_from"], r["crit_to"])
+            if r.get("crit_ns"):
+                crit += " (%s ns: %s logic, %s routing)" % (r["crit_ns"], r["crit_logic_ns"],
+                                                          r["crit_routing_ns"])
         table.append([r.get("target", "?"), r.get("config", "?"), r.get("luts", "-"),
-                      r.get("ffs", "-"), brams, r.get("dsps", "-"), timing, fps,
+                      r.get("ffs", "-"), brams, r.get("dsps", "-"), timing, crit, fps,
                       r.get("status", "?")])
     widths = [max(len(str(x)) for x in col) for col in zip(head, *table)] if table else [len(h) for h in head]
     def line(cells):
@@ -198,6 +304,10 @@ def cmd_table(results_dir, cycles_txt=None):
     print("|" + "|".join("-" * (w + 2) for w in widths) + "|")
     for t in table:
         print(line(t))
+    for r in rows:   # the modules each critical path passes through
+        if r.get("crit_modules"):
+            print("critical path, %s %s: %s" % (r.get("target", "?"), r.get("config", "?"),
+                                                r["crit_modules"]))
     if not table:
         print("(no results under %s)" % results_dir)
 

@@ -9,6 +9,7 @@ module tvr_board_ulx3s #(
   parameter int unsigned MaxBpH   = 128,
   parameter int unsigned VolDepth = 16384,   // P * VolDepth voxels: 64^3 at P = 4
   parameter int unsigned MaxDimLog2 = 8,       // volume dims: up to 256 per axis, as tvr_top
+  parameter bit          HasShade = 1'b1,      // tvr_top's shading (0: a build without it)
   parameter int unsigned Baud     = 1_000_000
 ) (
   input  logic       clk_25mhz,
@@ -42,7 +43,7 @@ module tvr_board_ulx3s #(
   logic irq, rx_busy, tx_busy;
   tvr_board_core #(
     .Lanes(Lanes), .MemAddrW(16), .MaxBpW(MaxBpW), .MaxBpH(MaxBpH), .MaxOutstanding(4),
-    .MaxDimLog2(MaxDimLog2), .VolDepth(VolDepth), .VolLatency(2), .ClksPerBit(ClkHz / Baud)
+    .MaxDimLog2(MaxDimLog2), .HasShade(HasShade), .VolDepth(VolDepth), .VolLatency(2), .ClksPerBit(ClkHz / Baud)
   ) u_system (
     .clk_i(clk), .rst_ni(rst_n), .uart_rx_i(ftdi_txd), .uart_tx_o(ftdi_rxd),
     .irq_o(irq), .rx_busy_o(rx_busy), .tx_busy_o(tx_busy)
