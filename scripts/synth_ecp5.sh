@@ -65,7 +65,11 @@ else
   rc=$?
   if [ "$rc" = 124 ]; then kv "$res" status "nextpnr timed out after ${tmo}s"
   elif grep -qiE "no Bels remaining|Unable to place|too many|utilisation.*[0-9]{3}%" "$dir/nextpnr.log"; then
-    kv "$res" status "does not fit LFE5U-85F"
+    # the resources used above 100 %, from nextpnr's utilisation lines ("DP16KD: 229/ 208 110%")
+    over=$(awk '$1 == "Info:" && $NF ~ /%$/ && $NF + 0 > 100 {
+                  sub(":", "", $2); sub("/", "", $3); printf "%s%s %s/%s", sep, $2, $3, $4; sep = ", " }' \
+             "$dir/nextpnr.log")
+    kv "$res" status "does not fit LFE5U-85F${over:+ ($over)}"
   else kv "$res" status "nextpnr failed (see nextpnr.log)"; fi
   exit 1
 fi
