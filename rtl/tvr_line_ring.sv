@@ -1,9 +1,10 @@
 // tvr_line_ring: the line-buffer ring of the shading stages: a (2 Half + 1)^2 window moving
 //   over an image that arrives in raster order, one pixel per cycle (ref/README.md section 8:
 //   the neighbours of the five-polygon normal, the smoothing kernel).
-//   in : bp_w x bp_h records of Width bits, raster order, valid/ready
-//   out: per image pixel (raster order) the records of its window, tap (dr, dc) at
-//        ((dr + Half) * K + dc + Half) * Width, and which taps lie inside the image; valid/ready
+//   in : bp_w x bp_h records of Width bits, raster order (rows bottom-up when up_i), valid/ready
+//   out: per image pixel (in the input's order) the records of its window, tap (dr, dc) at
+//        ((dr + Half) * K + dc + Half) * Width, and which taps lie inside the image; valid/ready.
+//        Rows bottom-up: the window is flipped back, so tap (dr, dc) is still image row + dr
 //   A walker visits (bp_w + Half) x (bp_h + Half) positions: a position inside the image takes
 //   an input record, one outside takes none (its taps are marked outside); the window of
 //   position (c, r) is centred at (c - Half, r - Half), so each row costs Half cycles more and
@@ -23,6 +24,7 @@ module tvr_line_ring #(
   input  logic                          start_i,
   input  logic [15:0]                   bp_w_i,    // 1 .. MaxBpW, stable while running
   input  logic [15:0]                   bp_h_i,
+  input  logic                          up_i,      // rows arrive bottom-up; stable while running
   input  logic                          in_valid_i,
   output logic                          in_ready_o,
   input  logic [Width-1:0]              in_data_i,
@@ -150,13 +152,13 @@ module tvr_line_ring #(
     end
   end
 
-  // Tap (dr, dc): row j = dr + Half, column i = Half - dc.
+  // Tap (dr, dc): row j = dr + Half (rows bottom-up: Half - dr), column i = Half - dc.
   assign out_valid_o = valid_q;
   always_comb begin
     for (int dr = 0; dr < K; dr++)
       for (int dc = 0; dc < K; dc++) begin
-        out_win_o[(dr*K + dc)*Width +: Width] = win_q[(K-1-dc)*K + dr];
-        out_in_o[dr*K + dc] = rowin_q[dr] && colin_q[K-1-dc];
+        out_win_o[(dr*K + dc)*Width +: Width] = up_i ? win_q[(K-1-dc)*K + K-1-dr] : win_q[(K-1-dc)*K + dr];
+        out_in_o[dr*K + dc] = (up_i ? rowin_q[K-1-dr] : rowin_q[dr]) && colin_q[K-1-dc];
       end
   end
 endmodule

@@ -65,7 +65,7 @@ module tvr_shade_normal #(
   assign ring_in_valid = in_valid_i && !cfg_i.gradient;
   assign win_ready     = en;
   tvr_line_ring #(.Width(PixW), .Half(1), .MaxBpW(MaxBpW)) u_ring (
-    .clk_i, .rst_ni, .start_i (start_i && !cfg_i.gradient), .bp_w_i (cfg_i.bp_w), .bp_h_i (cfg_i.bp_h),
+    .clk_i, .rst_ni, .start_i (start_i && !cfg_i.gradient), .bp_w_i (cfg_i.bp_w), .bp_h_i (cfg_i.bp_h), .up_i (cfg_i.warp_m11[31]),
     .in_valid_i (ring_in_valid), .in_ready_o (ring_in_ready), .in_data_i (in_pixel_i),
     .out_valid_o (win_valid), .out_ready_i (win_ready), .out_win_o (win), .out_in_o (win_in)
   );

@@ -39,7 +39,7 @@ module tvr_shade_smooth #(
   logic [Taps*RecW-1:0] win;
   logic [Taps-1:0]      win_in;
   tvr_line_ring #(.Width(RecW), .Half(2), .MaxBpW(MaxBpW)) u_ring (
-    .clk_i, .rst_ni, .start_i (start_i && !bypass), .bp_w_i (cfg_i.bp_w), .bp_h_i (cfg_i.bp_h),
+    .clk_i, .rst_ni, .start_i (start_i && !bypass), .bp_w_i (cfg_i.bp_w), .bp_h_i (cfg_i.bp_h), .up_i (cfg_i.warp_m11[31]),
     .in_valid_i (in_valid_i && !bypass), .in_ready_o (ring_in_ready), .in_data_i (in_rec_i),
     .out_valid_o (win_valid), .out_ready_i (en), .out_win_o (win), .out_in_o (win_in)
   );

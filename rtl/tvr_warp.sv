@@ -1,6 +1,7 @@
 // tvr_warp: base-plane image -> viewport (ref/README.md section 9). Twin of tvr::warp_image
 //   (ref/include/tvr/warp.h, ref/src/model/warp.cpp).
-//   Loads bp_w*bp_h base-plane pixels in raster order ({depth16, rgba32} words) and walks the
+//   Loads bp_w*bp_h base-plane pixels in raster order, rows bottom-up when WARP_M11 < 0 (the
+//   order of tvr_ray_dispatch; {depth16, rgba32} words), and walks the
 //   viewport (x, y) with tvr_raster_walk (u, v in 42-bit accumulators, exact for any int32
 //   coefficients and viewports up to 1024), emitting {depth, a, b, g, r} per pixel. Depth is
 //   the nearest tap's.
@@ -46,19 +47,23 @@ module tvr_warp #(
 
   // ---------------------------------------------------------------- loading
   logic            load_q, walk_q, wr_en;
+  logic            up;                // rows arrive bottom-up
   logic [ColW-1:0] in_col_q;
-  logic [RowW-1:0] in_row_q;          // rows below it are complete
+  logic [RowW-1:0] in_row_q;          // the row being written; the rows before it are complete
+  logic [RowW-1:0] row_first;         // the first row to arrive
   logic [ColW:0]   in_col_next;
   logic [RowW:0]   in_row_next;
   logic            in_last_col, in_last_row;
 
   // bp_w <= MaxBpW <= 2^ColW, so bp_w fits ColW + 1 bits (bp_h likewise).
+  assign up          = cfg_i.warp_m11[31];
+  assign row_first   = up ? RowW'(cfg_i.bp_h[RowW:0] - 1'b1) : '0;
   assign in_ready_o  = load_q;
   assign wr_en       = in_valid_i && load_q;
   assign in_col_next = {1'b0, in_col_q} + 1'b1;
-  assign in_row_next = {1'b0, in_row_q} + 1'b1;
+  assign in_row_next = up ? {1'b0, in_row_q} - 1'b1 : {1'b0, in_row_q} + 1'b1;
   assign in_last_col = (in_col_next == cfg_i.bp_w[ColW:0]);
-  assign in_last_row = (in_row_next == cfg_i.bp_h[RowW:0]);
+  assign in_last_row = up ? (in_row_q == '0) : (in_row_next == cfg_i.bp_h[RowW:0]);
 
   // ---------------------------------------------------------------- viewport walk
   logic                   bilinear;   // this frame filters (never in a nearest-only build)
@@ -128,7 +133,7 @@ module tvr_warp #(
         load_q      <= 1'b1;
         walk_q      <= 1'b1;
         in_col_q    <= '0;
-        in_row_q    <= '0;
+        in_row_q    <= row_first;
         load_done_q <= 1'b0;
         walk_done_q <= 1'b0;
         issued_q    <= 1'b0;
@@ -167,15 +172,21 @@ module tvr_warp #(
     assign walk_go  = walk_q && !issued_q;
     assign out_free = (credit_q != 3'd0);
 
-    // A pixel needs the rows of its inside taps (any column inside); those below in_row_q
-    // are complete, and they are never the row being written.
+    // A pixel needs the rows of its inside taps (any column inside); those before in_row_q
+    // (below it, or above it when the rows arrive bottom-up) are complete, and they are never
+    // the row being written.
     logic any_col_in;
     assign any_col_in = col0_in || col1_in;
     always_comb begin
       rows_ready = load_done_q || !any_col_in || !(row0_in || row1_in);
       if (!rows_ready) begin
-        if (row1_in) rows_ready = (row1_lo[RowW:0] < {1'b0, in_row_q});
-        else         rows_ready = (row0_lo[RowW:0] < {1'b0, in_row_q});
+        if (up) begin
+          if (row0_in) rows_ready = (row0_lo[RowW:0] > {1'b0, in_row_q});
+          else         rows_ready = (row1_lo[RowW:0] > {1'b0, in_row_q});
+        end else begin
+          if (row1_in) rows_ready = (row1_lo[RowW:0] < {1'b0, in_row_q});
+          else         rows_ready = (row0_lo[RowW:0] < {1'b0, in_row_q});
+        end
       end
     end
 

@@ -199,7 +199,7 @@ TEST_CASE("addr unit: P consecutive voxels along any axis hit P distinct banks",
   }
 }
 
-TEST_CASE("ray dispatch: raster order, dead lanes past the base-plane width", "[ref]") {
+TEST_CASE("ray dispatch: raster order (bottom-up when M11 < 0), dead lanes past the base-plane width", "[ref]") {
   FrameConfig cfg;
   cfg.lanes = 4;
   cfg.bp_w = 10;
@@ -218,4 +218,20 @@ TEST_CASE("ray dispatch: raster order, dead lanes past the base-plane width", "[
   CHECK(all[3].row == 1);
   CHECK(all[3].j == 0);
   CHECK(all[1].live == 4);
+
+  // M11 < 0: the same bundles, rows bottom-up.
+  cfg.warp_m[3] = -1;
+  RayDispatch up(cfg);
+  std::vector<Bundle> rev;
+  while (up.next(b)) rev.push_back(b);
+  REQUIRE(rev.size() == 6);
+  for (size_t n = 0; n < 6; ++n) {
+    const Bundle& e = all[(n < 3 ? n + 3 : n - 3)];
+    CHECK(rev[n].row == e.row);
+    CHECK(rev[n].j == e.j);
+    CHECK(rev[n].i_lo == e.i_lo);
+    CHECK(rev[n].live == e.live);
+  }
+  CHECK(rev[0].j == 0);
+  CHECK(rev[5].j == -1);
 }

@@ -12,6 +12,7 @@
 
 #include "tvr/base_plane.h"
 #include "tvr/frame_config.h"
+#include "tvr/ray_dispatch.h"
 #include "tvr/volume.h"
 
 namespace tvr_bench {
@@ -91,6 +92,24 @@ tvr::BpPixel unpack_pixel(const Wide& port) {
   p.depth = uint16_t(get_bits(port.data(), 27, 16));
   p.rgba = uint32_t(get_bits(port.data(), 43, 32));
   return p;
+}
+
+// The base-plane pixel stream between compositor, shading and warp goes row by row in the
+// dispatch's order (tvr::bp_stream_row: bottom-up when M11 < 0). stream_order takes a
+// row-major image (bp_w x bp_h pixels) to that order, image_order a stream back.
+template <typename Px>
+std::vector<Px> stream_order(const tvr::FrameConfig& cfg, const std::vector<Px>& px) {
+  std::vector<Px> out;
+  out.reserve(px.size());
+  for (uint32_t n = 0; n < cfg.bp_h; ++n) {
+    const size_t r = tvr::bp_stream_row(cfg, n);
+    for (uint32_t c = 0; c < cfg.bp_w && r * cfg.bp_w + c < px.size(); ++c) out.push_back(px[r * cfg.bp_w + c]);
+  }
+  return out;
+}
+template <typename Px>
+std::vector<Px> image_order(const tvr::FrameConfig& cfg, const std::vector<Px>& px) {
+  return stream_order(cfg, px);   // reversing the rows twice gives them back
 }
 
 // Asynchronous active-low reset with a real falling edge, then two clocks.

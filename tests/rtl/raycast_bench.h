@@ -105,6 +105,7 @@ RaycastRun run_raycaster(Dut& dut, const tvr::FrameConfig& cfg, const tvr::Volum
   run.frame_cycles = now - t0;
   run.bp.w = int(cfg.bp_w);
   run.bp.h = int(cfg.bp_h);
+  run.bp.px = image_order(cfg, run.bp.px);
   return run;
 }
 

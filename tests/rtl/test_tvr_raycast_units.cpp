@@ -232,14 +232,16 @@ TEST_CASE("template_gen: templates and crossing tables equal the reference", "[r
       }
 }
 
-TEST_CASE("ray_dispatch: bundles in raster order equal the reference", "[rtl]") {
+TEST_CASE("ray_dispatch: bundles in raster order (bottom-up when M11 < 0) equal the reference", "[rtl]") {
   std::mt19937 rng(3);
   for (uint32_t w : {1u, 3u, 4u, 5u, 17u})
-    for (uint32_t h : {1u, 2u, 7u}) {
+    for (uint32_t h : {1u, 2u, 7u})
+      for (bool up : {false, true}) {
       tvr::FrameConfig cfg;
       cfg.lanes = 4;
       cfg.bp_w = w;
       cfg.bp_h = h;
+      if (up) cfg.warp_m[3] = -65536;  // rows bottom-up
       cfg.i0 = -int32_t(rng() % 300);
       cfg.j0 = int32_t(rng() % 200) - 100;
       tvr::RayDispatch ref(cfg);

@@ -4,6 +4,7 @@
 // (HasLeap = 0), whatever MODE.leap says. Twin: tvr::render_frame (ref/).
 #include <catch2/catch.hpp>
 
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -145,6 +146,12 @@ const double kViews[][2] = {{0, 0}, {35, 20}, {-120, -30}, {80, 10}, {10, 75}, {
 }  // namespace
 
 TEST_CASE("raycaster: every mode and view matches the reference at P 4", "[rtl][image]") {
+  // The views take the base plane in both row orders (bottom-up when M11 < 0).
+  int bottom_up = 0;
+  for (auto& v : kViews)
+    bottom_up += tvr::bp_bottom_up(make_config(tvr::make_phantom("sphere:24"), {"sphere:24", v[0], v[1], kModes[0], true}, 4));
+  CHECK(bottom_up > 0);
+  CHECK(bottom_up < int(std::size(kViews)));
   for (auto m : kModes)
     for (bool leap : {true, false})
       for (auto& v : kViews) check<Vtvr_raycaster_p4>({"sphere:24", v[0], v[1], m, leap}, 4, 0, 0.0, 1);

@@ -95,6 +95,7 @@ tvr::FrameConfig shade_cfg(std::mt19937& rng, const tvr::Volume& vol, int bp_w, 
   cfg.mode = tvr::Mode::FirstHit;
   cfg.shade = true;
   cfg.max_jump = 1 + rng() % 6;
+  if (rng() % 2) cfg.warp_m[3] = -65536;  // the base plane arrives bottom-up
   cfg.normal_scale = {256, uint32_t(128 + rng() % 129), uint32_t(64 + rng() % 193)};
   cfg.gradient_scale = {uint32_t(128 + rng() % 129), 256, uint32_t(64 + rng() % 193)};
   cfg.light = random_unit(rng);
@@ -137,6 +138,7 @@ std::vector<tvr::BpPixel> run_rtl(const tvr::FrameConfig& cfg, const tvr::BasePl
   tick();
   dut->start_i = 0;
 
+  const std::vector<tvr::BpPixel> in = tvr_bench::stream_order(cfg, bp.px);
   std::vector<tvr::BpPixel> out;
   size_t in_idx = 0;
   uint64_t cyc = 1;
@@ -148,7 +150,7 @@ std::vector<tvr::BpPixel> run_rtl(const tvr::FrameConfig& cfg, const tvr::BasePl
     dut->mc_req_ready_i = mem.ready_mask();
     const bool offer = in_idx < bp.px.size() && U(rng) >= stall;
     dut->in_valid_i = offer;
-    if (offer) tvr_bench::pack_pixel(dut->in_pixel_i, bp.px[in_idx]);
+    if (offer) tvr_bench::pack_pixel(dut->in_pixel_i, in[in_idx]);
     dut->out_ready_i = U(rng) >= stall;
     dut->eval();
     mem.request(dut->mc_req_valid_o, dut->mc_req_addr_o.data(), kAddrW, cyc);
@@ -166,7 +168,7 @@ std::vector<tvr::BpPixel> run_rtl(const tvr::FrameConfig& cfg, const tvr::BasePl
     tick();
   }
   if (cycles) *cycles = cyc;
-  return out;
+  return tvr_bench::image_order(cfg, out);
 }
 
 void compare(const std::vector<tvr::BpPixel>& rtl, const tvr::BasePlaneImage& ref) {

@@ -74,13 +74,14 @@ WarpRun run_rtl(const tvr::FrameConfig& cfg, const tvr::BasePlaneImage& bp, doub
   WarpRun run;
   run.img.w = int(cfg.out_w);
   run.img.h = int(cfg.out_h);
+  const std::vector<tvr::BpPixel> in = tvr_bench::stream_order(cfg, bp.px);  // bottom-up when M11 < 0
   size_t in_idx = 0, out_idx = 0;
   const size_t n_out = size_t(cfg.out_w) * cfg.out_h;
   bool done = false;
   for (uint64_t cyc = 0; cyc < 100 * (n_out + bp.px.size()) + 1000 && !done; ++cyc) {
     const bool offer = in_idx < bp.px.size() && U(rng) >= stall;
     dut->in_valid_i = offer;
-    if (offer) tvr_bench::pack_pixel(dut->in_pixel_i, bp.px[in_idx]);
+    if (offer) tvr_bench::pack_pixel(dut->in_pixel_i, in[in_idx]);
     dut->px_ready_i = U(rng) >= stall;
     dut->eval();
     if (offer && dut->in_ready_o) ++in_idx;
@@ -259,6 +260,16 @@ TEST_CASE("tvr_warp: the walk overlaps the loading where the map allows", "[rtl]
   for (bool bilinear : {false, true}) {
     cfg.bilinear = bilinear;
     const auto rtl = run_rtl<Vtvr_warp>(cfg, bp, 0.0, 3);
+    compare(rtl.img, tvr::warp_image(cfg, bp));
+    CHECK(rtl.cycles <= bp.px.size() + 3 * cfg.out_w + 10);
+  }
+  // Flipped vertically (M11 < 0): viewport row y needs base-plane rows from bp_h - 1 - y up,
+  // and the base plane arrives bottom-up, so the walk follows it just the same.
+  cfg.warp_m = {65536, 0, 0, -65536};
+  cfg.warp_t = {0, int32_t(cfg.bp_h - 1) * 65536};
+  for (bool bilinear : {false, true}) {
+    cfg.bilinear = bilinear;
+    const auto rtl = run_rtl<Vtvr_warp>(cfg, bp, 0.0, 4);
     compare(rtl.img, tvr::warp_image(cfg, bp));
     CHECK(rtl.cycles <= bp.px.size() + 3 * cfg.out_w + 10);
   }

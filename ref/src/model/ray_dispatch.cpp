@@ -1,4 +1,4 @@
-// tvr::RayDispatch: bundles in raster order (ref/README.md section 3). Twin of tvr_ray_dispatch.
+// tvr::RayDispatch: bundles in row order (ref/README.md section 3). Twin of tvr_ray_dispatch.
 #include "tvr/ray_dispatch.h"
 
 #include <algorithm>
@@ -17,7 +17,7 @@ Bundle RayDispatch::bundle(uint32_t row, uint32_t n) const {
 
 bool RayDispatch::next(Bundle& out) {
   if (row_ >= cfg_.bp_h) return false;
-  out = bundle(row_, n_);
+  out = bundle(bp_stream_row(cfg_, row_), n_);
   if (++n_ == bundles_per_row()) {
     n_ = 0;
     ++row_;
