@@ -25,16 +25,30 @@ Normal normalize_q14(const Normal& n, const std::array<uint32_t, kRsqrtLutSize>&
 class Shade {
  public:
   explicit Shade(const FrameConfig& cfg) : cfg_(cfg) {}
-  // Unit normals of every pixel (zero where there is no hit), before smoothing.
+  // The unit normal of pixel (c, r) before smoothing; zero where there is no hit.
+  Normal normal_at(const BasePlaneImage& bp, const Volume& vol, int c, int r) const;
+  // Unit normals of every pixel (normal_at).
   std::vector<Normal> normals(const BasePlaneImage& bp, const Volume& vol) const;
-  // Smoothed normals (cfg.smooth_k 3 or 5); the input when smoothing is off.
+  bool smoothing() const { return cfg_.smooth_k == 3 || cfg_.smooth_k == 5; }
+  // The smoothed normal of pixel (c, r) (cfg.smooth_k 3 or 5) from every pixel's normal n
+  // (row-major, bp's size); n's own when smoothing is off.
+  Normal smooth_at(const BasePlaneImage& bp, const Normal* n, int c, int r) const;
+  // Smoothed normals of every pixel (smooth_at).
   std::vector<Normal> smooth(const BasePlaneImage& bp, const std::vector<Normal>& n) const;
   // Phong on one pixel with unit normal n.
   uint32_t phong(uint32_t rgba, const Normal& n) const;
+  // A hit pixel's shaded rgba: phong with the material (white: rgb 255, alpha kept, so the hit
+  // value's steps from voxel layer to voxel layer do not show).
+  uint32_t lit(uint32_t rgba, const Normal& n) const { return phong(cfg_.white_material ? rgba | 0x00FFFFFFu : rgba, n); }
+  // Throws when bp and vol cannot be shaded (mode, size, gradient normals without voxels).
+  void check(const BasePlaneImage& bp, const Volume& vol) const;
   // The whole stage, in place; a no-op when cfg.shade is false.
   void run(BasePlaneImage& bp, const Volume& vol) const;
 
  private:
+  // The (scaled, unnormalised) central-difference or Sobel gradient at voxel (a, b, k).
+  Normal gradient(const Volume& vol, int a, int b, int k) const;
+
   const FrameConfig& cfg_;
 };
 

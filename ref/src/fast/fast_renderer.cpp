@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -427,69 +428,52 @@ void check(const FrameConfig& cfg, const Volume& vol) {
       throw Error("render: volume '" + vol.name + "' does not match the frame configuration's dims");
 }
 
-constexpr uint32_t kRowsPerTask = 4;
+// The base plane's rgba and depth as the warp reads them: planes with a border of one
+// background pixel, so that a tap within the border needs no bounds check, and a bilinear
+// footprint that does not fit in the bordered plane lies wholly outside the base plane (four
+// background taps, rgba 0).
+struct Planes {
+  int64_t pw, ph;  // the base plane's size + 2
+  std::unique_ptr<uint32_t[]> rgba;
+  std::unique_ptr<uint16_t[]> depth;
 
-BasePlaneImage base_plane(const Frame& f, ThreadPool& pool, FrameStats& stats) {
-  const FrameConfig& cfg = f.cfg;
-  BasePlaneImage bp;
-  bp.w = int(cfg.bp_w);
-  bp.h = int(cfg.bp_h);
-  bp.px.resize(size_t(bp.w) * bp.h);
-  std::vector<Counters> part(size_t(pool.threads()));
-  const size_t tasks = (cfg.bp_h + kRowsPerTask - 1) / kRowsPerTask;
-  const RowsFn rows = rows_for(cfg);
-  pool.run(tasks, [&](size_t t, int worker) {
-    const uint32_t r0 = uint32_t(t) * kRowsPerTask, r1 = std::min(cfg.bp_h, r0 + kRowsPerTask);
-    rows(f, r0, r1, bp, part[size_t(worker)].s);
-  });
-  for (const Counters& c : part) {
-    stats.samples += c.s.samples;
-    stats.leaps += c.s.leaps;
-    stats.leap_steps += c.s.leap_steps;
-    stats.bundles += c.s.bundles;
-    stats.early_term += c.s.early_term;
-    stats.voxels_visited += c.s.voxels_visited;
+  explicit Planes(const BasePlaneImage& bp)
+      : pw(bp.w + 2), ph(bp.h + 2), rgba(new uint32_t[size_t(pw * ph)]), depth(new uint16_t[size_t(pw * ph)]) {
+    for (int64_t r = 0; r < ph; ++r)
+      for (int64_t c : {int64_t(0), pw - 1}) background(r * pw + c);
+    for (int64_t c = 0; c < pw; ++c) {
+      background(c);
+      background((ph - 1) * pw + c);
+    }
   }
-  return bp;
-}
+  void background(int64_t i) {
+    rgba[size_t(i)] = 0;
+    depth[size_t(i)] = kNoDepth;
+  }
+  // Base-plane rows r0 .. r1-1, as they are.
+  void put(const BasePlaneImage& bp, int r0, int r1) {
+    for (int r = r0; r < r1; ++r) {
+      const BpPixel* in = &bp.px[size_t(r) * size_t(bp.w)];
+      const size_t at = size_t((r + 1) * pw + 1);
+      for (int c = 0; c < bp.w; ++c) {
+        rgba[at + size_t(c)] = in[c].rgba;
+        depth[at + size_t(c)] = in[c].depth;
+      }
+    }
+  }
+};
 
-// Shade::run in horizontal bands: each band is shaded as its own image with 3 rows of the
-// neighbours around it (1 for the normals' neighbours + 2 for a 5x5 smoothing), which gives
-// the band's rows exactly the values of the whole image.
-void shade(const FrameConfig& cfg, const Volume& vol, ThreadPool& pool, BasePlaneImage& bp) {
-  if (!cfg.shade) return;
-  constexpr int kHalo = 3;
-  const int bands = pool.threads() == 1 ? 1 : std::min(bp.h, pool.threads() * 4);
-  if (bands <= 1) {
-    Shade(cfg).run(bp, vol);
-    return;
+// Shade::run on base-plane rows r0 .. r1-1 (SMOOTH: from the unsmoothed normals n of every
+// row; else the normals computed here), the shaded rows into bp and the planes.
+void shade_rows(const Shade& shade, const Volume& vol, const Normal* n, int r0, int r1, BasePlaneImage& bp, Planes& planes) {
+  for (int r = r0; r < r1; ++r) {
+    BpPixel* row = &bp.px[size_t(r) * size_t(bp.w)];
+    for (int c = 0; c < bp.w; ++c) {
+      if (!row[c].hit()) continue;
+      row[c].rgba = shade.lit(row[c].rgba, n ? shade.smooth_at(bp, n, c, r) : shade.normal_at(bp, vol, c, r));
+    }
   }
-  // Shading changes only rgba, which no band reads from its neighbours: each band's rows are
-  // written back into bp once every band has copied its rows and halo.
-  struct Band {
-    BasePlaneImage img;  // the band's rows with the halo
-    int own = 0;         // the first of its own rows in img
-  };
-  std::vector<Band> shaded(static_cast<size_t>(bands));
-  const auto rows = [&](size_t t) {
-    return std::pair<int, int>(int(int64_t(bp.h) * int64_t(t) / bands), int(int64_t(bp.h) * int64_t(t + 1) / bands));
-  };
-  pool.run(size_t(bands), [&](size_t t, int) {
-    const auto [r0, r1] = rows(t);
-    const int h0 = std::max(0, r0 - kHalo), h1 = std::min(bp.h, r1 + kHalo);
-    BasePlaneImage& band = shaded[t].img;
-    band.w = bp.w;
-    band.h = h1 - h0;
-    band.px.assign(bp.px.begin() + ptrdiff_t(h0) * bp.w, bp.px.begin() + ptrdiff_t(h1) * bp.w);
-    Shade(cfg).run(band, vol);
-    shaded[t].own = r0 - h0;
-  });
-  pool.run(size_t(bands), [&](size_t t, int) {
-    const auto [r0, r1] = rows(t);
-    const Band& band = shaded[t];
-    for (size_t i = 0, n = size_t(r1 - r0) * size_t(bp.w); i < n; ++i)
-      bp.px[size_t(r0) * size_t(bp.w) + i].rgba = band.img.px[size_t(band.own) * size_t(bp.w) + i].rgba;
-  });
+  planes.put(bp, r0, r1);
 }
 
 // The four bytes of an rgba word, each in a 16-bit slot.
@@ -513,35 +497,16 @@ inline uint32_t bilinear(uint32_t p0, uint32_t p1, uint32_t p2, uint32_t p3, uin
   return uint32_t(e | (e >> 16) | (o << 8) | (o >> 8));
 }
 
-// warp_image with the map evaluated by increments along each row, rows on the pool. The
-// base plane's rgba and depth are copied into planes with a border of one background pixel:
-// a tap within the border needs no bounds check, and a bilinear footprint that does not fit
-// in the bordered plane lies wholly outside the base plane (four background taps, rgba 0).
-Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
-  if (cfg.out_w < 1 || cfg.out_w > 1024 || cfg.out_h < 1 || cfg.out_h > 1024)
-    throw Error("warp: viewport " + std::to_string(cfg.out_w) + "x" + std::to_string(cfg.out_h) + " is out of range (1..1024 each)");
-  Image img;
-  img.w = int(cfg.out_w);
-  img.h = int(cfg.out_h);
-  img.rgba.resize(size_t(img.w) * img.h);
-  img.depth.resize(size_t(img.w) * img.h);
-  const int64_t w = bp.w, h = bp.h, pw = w + 2, ph = h + 2;
-  std::vector<uint32_t> rgba(size_t(pw * ph), 0);
-  std::vector<uint16_t> depth(size_t(pw * ph), kNoDepth);
-  pool.run(size_t(h), [&](size_t row, int) {
-    const int64_t r = int64_t(row);
-    for (int64_t c = 0; c < w; ++c) {
-      const BpPixel& p = bp.px[size_t(r * w + c)];
-      rgba[size_t((r + 1) * pw + c + 1)] = p.rgba;
-      depth[size_t((r + 1) * pw + c + 1)] = p.depth;
-    }
-  });
+// warp_image on output rows y0 .. y1-1, the map evaluated by increments along each row.
+void warp_rows(const FrameConfig& cfg, const Planes& planes, int y0, int y1, Image& img) {
+  const int64_t pw = planes.pw, ph = planes.ph;
+  const uint32_t* rgba = planes.rgba.get();
+  const uint16_t* depth = planes.depth.get();
   const int64_t m00 = cfg.warp_m[0], m01 = cfg.warp_m[1], m10 = cfg.warp_m[2], m11 = cfg.warp_m[3];
-  pool.run(size_t(img.h), [&](size_t row, int) {
-    const int64_t y = int64_t(row);
+  for (int64_t y = y0; y < y1; ++y) {
     int64_t u = int64_t(cfg.warp_t[0]) + m01 * y, v = int64_t(cfg.warp_t[1]) + m11 * y;
-    uint32_t* out_rgba = &img.rgba[size_t(y) * img.w];
-    uint16_t* out_depth = &img.depth[size_t(y) * img.w];
+    uint32_t* out_rgba = &img.rgba[size_t(y) * size_t(img.w)];
+    uint16_t* out_depth = &img.depth[size_t(y) * size_t(img.w)];
     for (int x = 0; x < img.w; ++x, u += m00, v += m10) {
       const int64_t nc = ((u + (1 << 15)) >> 16) + 1, nr = ((v + (1 << 15)) >> 16) + 1;  // bordered plane
       const bool near_in = uint64_t(nc) < uint64_t(pw) && uint64_t(nr) < uint64_t(ph);
@@ -565,8 +530,72 @@ Image warp(const FrameConfig& cfg, const BasePlaneImage& bp, ThreadPool& pool) {
       const uint64_t fx = uint64_t(u >> 8) & 255, fy = uint64_t(v >> 8) & 255;
       out_rgba[x] = bilinear(p0, p1, p2, p3, fx, fy);
     }
+  }
+}
+
+constexpr uint32_t kRayRowsPerTask = 4, kRowsPerTask = 8;
+
+// The frame's stages as phases of one job on the pool: ray rows, shading (normals, then
+// smoothing and Phong when smoothing, else both in one pass), warp rows.
+void render_image(const Frame& f, const Volume& vol, ThreadPool& pool, FrameResult& res) {
+  const FrameConfig& cfg = f.cfg;
+  if (cfg.out_w < 1 || cfg.out_w > 1024 || cfg.out_h < 1 || cfg.out_h > 1024)
+    throw Error("warp: viewport " + std::to_string(cfg.out_w) + "x" + std::to_string(cfg.out_h) + " is out of range (1..1024 each)");
+  BasePlaneImage& bp = res.bp;
+  bp.w = int(cfg.bp_w);
+  bp.h = int(cfg.bp_h);
+  bp.px.resize(size_t(bp.w) * bp.h);
+  const Shade shade(cfg);
+  if (cfg.shade) shade.check(bp, vol);
+  const bool smoothing = cfg.shade && shade.smoothing();
+  std::unique_ptr<Normal[]> normals(smoothing ? new Normal[bp.px.size()] : nullptr);
+  Planes planes(bp);
+  Image& img = res.image;
+  img.w = int(cfg.out_w);
+  img.h = int(cfg.out_h);
+  img.rgba.resize(size_t(img.w) * img.h);
+  img.depth.resize(size_t(img.w) * img.h);
+  std::vector<Counters> part(size_t(pool.threads()));
+  const RowsFn rays = rows_for(cfg);
+  const auto blocks = [](uint32_t rows, uint32_t per_task) { return size_t((rows + per_task - 1) / per_task); };
+  const auto block = [](size_t t, uint32_t rows, uint32_t per_task) {
+    const uint32_t r0 = uint32_t(t) * per_task;
+    return std::pair<int, int>(int(r0), int(std::min(rows, r0 + per_task)));
+  };
+  pool.run([&](ThreadPool::Team& team) {
+    team.tasks(blocks(cfg.bp_h, kRayRowsPerTask), [&](size_t t) {
+      const auto [r0, r1] = block(t, cfg.bp_h, kRayRowsPerTask);
+      rays(f, uint32_t(r0), uint32_t(r1), bp, part[size_t(team.worker())].s);
+      if (!cfg.shade) planes.put(bp, r0, r1);
+    });
+    if (smoothing) {
+      team.tasks(blocks(cfg.bp_h, kRowsPerTask), [&](size_t t) {
+        const auto [r0, r1] = block(t, cfg.bp_h, kRowsPerTask);
+        for (int r = r0; r < r1; ++r)
+          for (int c = 0; c < bp.w; ++c) normals[size_t(r) * size_t(bp.w) + size_t(c)] = shade.normal_at(bp, vol, c, r);
+      });
+    }
+    if (cfg.shade) {
+      // Without smoothing a row's normals read its neighbours' depths and hit positions,
+      // which shading leaves as they are.
+      team.tasks(blocks(cfg.bp_h, kRowsPerTask), [&](size_t t) {
+        const auto [r0, r1] = block(t, cfg.bp_h, kRowsPerTask);
+        shade_rows(shade, vol, normals.get(), r0, r1, bp, planes);
+      });
+    }
+    team.tasks(blocks(cfg.out_h, kRowsPerTask), [&](size_t t) {
+      const auto [y0, y1] = block(t, cfg.out_h, kRowsPerTask);
+      warp_rows(cfg, planes, y0, y1, img);
+    });
   });
-  return img;
+  for (const Counters& c : part) {
+    res.stats.samples += c.s.samples;
+    res.stats.leaps += c.s.leaps;
+    res.stats.leap_steps += c.s.leap_steps;
+    res.stats.bundles += c.s.bundles;
+    res.stats.early_term += c.s.early_term;
+    res.stats.voxels_visited += c.s.voxels_visited;
+  }
 }
 
 }  // namespace
@@ -620,9 +649,7 @@ FrameResult FastRenderer::render(const FrameConfig& cfg) {
   } else {
     if (cfg.lanes < 1 || cfg.lanes > kMaxLanes) throw Error("render: P = " + std::to_string(cfg.lanes) + " lanes is out of range");
     const Frame f(cfg, prepared_.bricks(), prepared_.permuted(cfg.k_axis));
-    res.bp = base_plane(f, *pool_, res.stats);
-    shade(cfg, vol, *pool_, res.bp);
-    res.image = warp(cfg, res.bp, *pool_);
+    render_image(f, vol, *pool_, res);
   }
   res.stats.ms = ms_since(t0);
   return res;

@@ -113,149 +113,147 @@ Normal normalize_q14(const Normal& n, const std::array<uint32_t, kRsqrtLutSize>&
   return out;
 }
 
-std::vector<Normal> Shade::normals(const BasePlaneImage& bp, const Volume& vol) const {
-  const int w = bp.w, h = bp.h;
-  std::vector<Normal> out(size_t(w) * h, Normal{0, 0, 0});
-  const Normal view{cfg_.view[0], cfg_.view[1], cfg_.view[2]};
+Normal Shade::gradient(const Volume& vol, int a, int b, int k) const {
   const int ax = int((cfg_.k_axis + 1) % 3), bx = int((cfg_.k_axis + 2) % 3), kx = int(cfg_.k_axis);
-  // Sub-voxel depths are U8.8 steps.
-  const int depth_unit = cfg_.subvoxel ? 256 : 1;
+  std::array<int, 3> xyz{};
+  xyz[ax] = a;
+  xyz[bx] = b;
+  xyz[kx] = k;
+  const int axis[3] = {ax, bx, kx};
+  Normal g;
+  if (cfg_.normals == NormalMethod::Sobel) {
+    // Sobel: the difference [-1 0 1] along the axis, weighted [1 2 1] x [1 2 1] across.
+    int acc[3] = {0, 0, 0};
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int l = -1; l <= 1; ++l) {
+          const int v = vol.at_or_zero(xyz[0] + i, xyz[1] + j, xyz[2] + l);
+          const int off[3] = {i, j, l};
+          for (int d = 0; d < 3; ++d) {
+            const int u = off[(axis[d] + 1) % 3], t = off[(axis[d] + 2) % 3];
+            acc[d] += off[axis[d]] * (2 - u * u) * (2 - t * t) * v;
+          }
+        }
+    for (int d = 0; d < 3; ++d) g[d] = -acc[d] * int32_t(cfg_.gradient_scale[d]);
+    return g;
+  }
+  for (int d = 0; d < 3; ++d) {
+    std::array<int, 3> lo = xyz, hi = xyz;
+    --lo[axis[d]];
+    ++hi[axis[d]];
+    const int diff = int(vol.at_or_zero(hi[0], hi[1], hi[2])) - int(vol.at_or_zero(lo[0], lo[1], lo[2]));
+    g[d] = -diff * int32_t(cfg_.gradient_scale[d]);
+  }
+  return g;
+}
+
+Normal Shade::normal_at(const BasePlaneImage& bp, const Volume& vol, int c, int r) const {
+  const int w = bp.w, h = bp.h;
+  const BpPixel& p = bp.at(c, r);
+  if (!p.hit()) return {0, 0, 0};
+  const Normal view{cfg_.view[0], cfg_.view[1], cfg_.view[2]};
 
   if (cfg_.normals == NormalMethod::Gradient || cfg_.normals == NormalMethod::Sobel) {
-    const bool sobel = cfg_.normals == NormalMethod::Sobel;
-    // Central differences along a, b, k at voxel (a, b, k); voxels outside the volume read 0.
-    auto gradient = [&](int a, int b, int k) {
-      std::array<int, 3> xyz{};
-      xyz[ax] = a;
-      xyz[bx] = b;
-      xyz[kx] = k;
-      const int axis[3] = {ax, bx, kx};
-      Normal g;
-      if (sobel) {
-        // Sobel: the difference [-1 0 1] along the axis, weighted [1 2 1] x [1 2 1] across.
-        int acc[3] = {0, 0, 0};
-        for (int i = -1; i <= 1; ++i)
-          for (int j = -1; j <= 1; ++j)
-            for (int l = -1; l <= 1; ++l) {
-              const int v = vol.at_or_zero(xyz[0] + i, xyz[1] + j, xyz[2] + l);
-              const int off[3] = {i, j, l};
-              for (int d = 0; d < 3; ++d) {
-                const int u = off[(axis[d] + 1) % 3], t = off[(axis[d] + 2) % 3];
-                acc[d] += off[axis[d]] * (2 - u * u) * (2 - t * t) * v;
-              }
-            }
-        for (int d = 0; d < 3; ++d) g[d] = -acc[d] * int32_t(cfg_.gradient_scale[d]);
-        return g;
-      }
-      for (int d = 0; d < 3; ++d) {
-        std::array<int, 3> lo = xyz, hi = xyz;
-        --lo[axis[d]];
-        ++hi[axis[d]];
-        const int diff = int(vol.at_or_zero(hi[0], hi[1], hi[2])) - int(vol.at_or_zero(lo[0], lo[1], lo[2]));
-        g[d] = -diff * int32_t(cfg_.gradient_scale[d]);
-      }
-      return g;
-    };
-    for (int r = 0; r < h; ++r)
-      for (int c = 0; c < w; ++c) {
-        const BpPixel& p = bp.at(c, r);
-        if (!p.hit()) continue;
-        Normal g = gradient(p.hit_a, p.hit_b, p.hit_k);
-        // Sub-voxel: the gradients of the voxel before the hit and of the hit voxel,
-        // interpolated to the crossing, back/256 of a step before the hit.
-        const int back = cfg_.subvoxel ? (256 - (p.depth & 255)) & 255 : 0;
-        if (back) {
-          const Normal g0 = gradient(p.hit_a - p.step_a, p.hit_b - p.step_b, p.hit_k + (cfg_.k_dir ? 1 : -1));
-          for (int i = 0; i < 3; ++i) g[i] = g0[i] * back + g[i] * (256 - back);
-        }
-        out[size_t(r) * w + c] = (g[0] | g[1] | g[2]) ? normalize_q14(g, cfg_.rsqrt) : view;
-      }
-    return out;
+    // Central differences (or Sobel) at the hit voxel; voxels outside the volume read 0.
+    Normal g = gradient(vol, p.hit_a, p.hit_b, p.hit_k);
+    // Sub-voxel: the gradients of the voxel before the hit and of the hit voxel,
+    // interpolated to the crossing, back/256 of a step before the hit.
+    const int back = cfg_.subvoxel ? (256 - (p.depth & 255)) & 255 : 0;
+    if (back) {
+      const Normal g0 = gradient(vol, p.hit_a - p.step_a, p.hit_b - p.step_b, p.hit_k + (cfg_.k_dir ? 1 : -1));
+      for (int i = 0; i < 3; ++i) g[i] = g0[i] * back + g[i] * (256 - back);
+    }
+    return (g[0] | g[1] | g[2]) ? normalize_q14(g, cfg_.rsqrt) : view;
   }
 
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
-      const BpPixel& p = bp.at(c, r);
-      if (!p.hit()) continue;
-      // E, N, W, S: scaled hit-position differences, valid when hit and close in depth.
-      static const int kDc[4] = {1, 0, -1, 0}, kDr[4] = {0, 1, 0, -1};
-      Vec64 d[4];
-      bool ok[4];
-      for (int q = 0; q < 4; ++q) {
-        const int cq = c + kDc[q], rq = r + kDr[q];
-        ok[q] = false;
-        d[q] = {{0, 0, 0}};
-        if (cq < 0 || rq < 0 || cq >= w || rq >= h) continue;
-        const BpPixel& o = bp.at(cq, rq);
-        const int64_t dt = int64_t(o.depth) - int64_t(p.depth);
-        if (!o.hit() || std::abs(dt) > int64_t(cfg_.max_jump) * depth_unit) continue;
-        ok[q] = true;
-        if (cfg_.subvoxel) {
-          // Points on the rays (i, j) + t (m_a, m_b, +-1) at the crossings, in 1/256 voxel.
-          const int64_t da = 256 * kDc[q] + ((int64_t(cfg_.slope[0]) * dt + (1 << 15)) >> 16);
-          const int64_t db = 256 * kDr[q] + ((int64_t(cfg_.slope[1]) * dt + (1 << 15)) >> 16);
-          const int64_t dk = cfg_.k_dir ? -dt : dt;
-          d[q] = {{(da * cfg_.normal_scale[0] + 128) >> 8, (db * cfg_.normal_scale[1] + 128) >> 8,
-                   (dk * cfg_.normal_scale[2] + 128) >> 8}};
-        } else {
-          d[q] = {{(int64_t(o.hit_a) - p.hit_a) * cfg_.normal_scale[0], (int64_t(o.hit_b) - p.hit_b) * cfg_.normal_scale[1],
-                   (int64_t(o.hit_k) - p.hit_k) * cfg_.normal_scale[2]}};
-        }
-      }
-      // The five polygons: four triangles around P, and the quad (E, N, W, S).
-      Vec64 poly[5];
-      bool use[5];
-      for (int q = 0; q < 4; ++q) {
-        use[q] = ok[q] && ok[(q + 1) % 4];
-        poly[q] = use[q] ? cross(d[q], d[(q + 1) % 4]) : Vec64{{0, 0, 0}};
-      }
-      use[4] = ok[0] && ok[1] && ok[2] && ok[3];
-      poly[4] = {{0, 0, 0}};
-      if (use[4]) {
-        const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
-        const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
-        poly[4] = cross(ew, ns);
-      }
-      Vec64 sum{{0, 0, 0}};
-      for (int q = 0; q < 5; ++q) {
-        if (!use[q]) continue;
-        if (cfg_.normals == NormalMethod::PolygonMean) {
-          // The seed's mean: each polygon's unit normal counts once.
-          const Normal x{int32_t(poly[q].c[0]), int32_t(poly[q].c[1]), int32_t(poly[q].c[2])};
-          if (!(x[0] | x[1] | x[2])) continue;
-          const Normal u = normalize_q14(x, cfg_.rsqrt);
-          for (int i = 0; i < 3; ++i) sum.c[i] += u[i];
-        } else {
-          for (int i = 0; i < 3; ++i) sum.c[i] += poly[q].c[i];
-        }
-      }
-      if (cfg_.view[2] < 0)
-        for (int64_t& x : sum.c) x = -x;
-      const Normal n{int32_t(sum.c[0]), int32_t(sum.c[1]), int32_t(sum.c[2])};
-      out[size_t(r) * w + c] = (n[0] | n[1] | n[2]) ? normalize_q14(n, cfg_.rsqrt) : view;
+  // Sub-voxel depths are U8.8 steps.
+  const int depth_unit = cfg_.subvoxel ? 256 : 1;
+  // E, N, W, S: scaled hit-position differences, valid when hit and close in depth.
+  static const int kDc[4] = {1, 0, -1, 0}, kDr[4] = {0, 1, 0, -1};
+  Vec64 d[4];
+  bool ok[4];
+  for (int q = 0; q < 4; ++q) {
+    const int cq = c + kDc[q], rq = r + kDr[q];
+    ok[q] = false;
+    d[q] = {{0, 0, 0}};
+    if (cq < 0 || rq < 0 || cq >= w || rq >= h) continue;
+    const BpPixel& o = bp.at(cq, rq);
+    const int64_t dt = int64_t(o.depth) - int64_t(p.depth);
+    if (!o.hit() || std::abs(dt) > int64_t(cfg_.max_jump) * depth_unit) continue;
+    ok[q] = true;
+    if (cfg_.subvoxel) {
+      // Points on the rays (i, j) + t (m_a, m_b, +-1) at the crossings, in 1/256 voxel.
+      const int64_t da = 256 * kDc[q] + ((int64_t(cfg_.slope[0]) * dt + (1 << 15)) >> 16);
+      const int64_t db = 256 * kDr[q] + ((int64_t(cfg_.slope[1]) * dt + (1 << 15)) >> 16);
+      const int64_t dk = cfg_.k_dir ? -dt : dt;
+      d[q] = {{(da * cfg_.normal_scale[0] + 128) >> 8, (db * cfg_.normal_scale[1] + 128) >> 8,
+               (dk * cfg_.normal_scale[2] + 128) >> 8}};
+    } else {
+      d[q] = {{(int64_t(o.hit_a) - p.hit_a) * cfg_.normal_scale[0], (int64_t(o.hit_b) - p.hit_b) * cfg_.normal_scale[1],
+               (int64_t(o.hit_k) - p.hit_k) * cfg_.normal_scale[2]}};
     }
+  }
+  // The five polygons: four triangles around P, and the quad (E, N, W, S).
+  Vec64 poly[5];
+  bool use[5];
+  for (int q = 0; q < 4; ++q) {
+    use[q] = ok[q] && ok[(q + 1) % 4];
+    poly[q] = use[q] ? cross(d[q], d[(q + 1) % 4]) : Vec64{{0, 0, 0}};
+  }
+  use[4] = ok[0] && ok[1] && ok[2] && ok[3];
+  poly[4] = {{0, 0, 0}};
+  if (use[4]) {
+    const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
+    const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
+    poly[4] = cross(ew, ns);
+  }
+  Vec64 sum{{0, 0, 0}};
+  for (int q = 0; q < 5; ++q) {
+    if (!use[q]) continue;
+    if (cfg_.normals == NormalMethod::PolygonMean) {
+      // The seed's mean: each polygon's unit normal counts once.
+      const Normal x{int32_t(poly[q].c[0]), int32_t(poly[q].c[1]), int32_t(poly[q].c[2])};
+      if (!(x[0] | x[1] | x[2])) continue;
+      const Normal u = normalize_q14(x, cfg_.rsqrt);
+      for (int i = 0; i < 3; ++i) sum.c[i] += u[i];
+    } else {
+      for (int i = 0; i < 3; ++i) sum.c[i] += poly[q].c[i];
+    }
+  }
+  if (cfg_.view[2] < 0)
+    for (int64_t& x : sum.c) x = -x;
+  const Normal n{int32_t(sum.c[0]), int32_t(sum.c[1]), int32_t(sum.c[2])};
+  return (n[0] | n[1] | n[2]) ? normalize_q14(n, cfg_.rsqrt) : view;
+}
+
+std::vector<Normal> Shade::normals(const BasePlaneImage& bp, const Volume& vol) const {
+  std::vector<Normal> out(size_t(bp.w) * bp.h);
+  for (int r = 0; r < bp.h; ++r)
+    for (int c = 0; c < bp.w; ++c) out[size_t(r) * bp.w + c] = normal_at(bp, vol, c, r);
   return out;
 }
 
-std::vector<Normal> Shade::smooth(const BasePlaneImage& bp, const std::vector<Normal>& n) const {
-  if (cfg_.smooth_k != 3 && cfg_.smooth_k != 5) return n;
+Normal Shade::smooth_at(const BasePlaneImage& bp, const Normal* n, int c, int r) const {
   const int w = bp.w, h = bp.h, half = int(cfg_.smooth_k) / 2;
-  std::vector<Normal> out = n;
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
-      if (!bp.at(c, r).hit()) continue;
-      const Normal& np = n[size_t(r) * w + c];
-      Normal sum{0, 0, 0};
-      for (int dr = -half; dr <= half; ++dr)
-        for (int dc = -half; dc <= half; ++dc) {
-          const int cq = c + dc, rq = r + dr;
-          if (cq < 0 || rq < 0 || cq >= w || rq >= h || !bp.at(cq, rq).hit()) continue;
-          const Normal& nq = n[size_t(rq) * w + cq];
-          if ((dot3(nq, np) >> 14) < cfg_.smooth_thr) continue;
-          for (int i = 0; i < 3; ++i) sum[i] += nq[i];
-        }
-      if (sum[0] | sum[1] | sum[2]) out[size_t(r) * w + c] = normalize_q14(sum, cfg_.rsqrt);
+  const Normal& np = n[size_t(r) * w + c];
+  if (half == 0 || !bp.at(c, r).hit()) return np;
+  Normal sum{0, 0, 0};
+  for (int dr = -half; dr <= half; ++dr)
+    for (int dc = -half; dc <= half; ++dc) {
+      const int cq = c + dc, rq = r + dr;
+      if (cq < 0 || rq < 0 || cq >= w || rq >= h || !bp.at(cq, rq).hit()) continue;
+      const Normal& nq = n[size_t(rq) * w + cq];
+      if ((dot3(nq, np) >> 14) < cfg_.smooth_thr) continue;
+      for (int i = 0; i < 3; ++i) sum[i] += nq[i];
     }
+  return (sum[0] | sum[1] | sum[2]) ? normalize_q14(sum, cfg_.rsqrt) : np;
+}
+
+std::vector<Normal> Shade::smooth(const BasePlaneImage& bp, const std::vector<Normal>& n) const {
+  if (!smoothing()) return n;
+  std::vector<Normal> out(n.size());
+  for (int r = 0; r < bp.h; ++r)
+    for (int c = 0; c < bp.w; ++c) out[size_t(r) * bp.w + c] = smooth_at(bp, n.data(), c, r);
   return out;
 }
 
@@ -275,23 +273,21 @@ uint32_t Shade::phong(uint32_t rgba, const Normal& n) const {
   return out;
 }
 
-void Shade::run(BasePlaneImage& bp, const Volume& vol) const {
-  if (!cfg_.shade) return;
+void Shade::check(const BasePlaneImage& bp, const Volume& vol) const {
   if (cfg_.mode != Mode::FirstHit && cfg_.mode != Mode::Composite)
     throw Error("shade: shading needs a surface, mode must be firsthit or composite");
   if (bp.w < 0 || bp.h < 0 || bp.px.size() != size_t(bp.w) * size_t(bp.h))
     throw Error("shade: base-plane image size does not match its pixels");
   if ((cfg_.normals == NormalMethod::Gradient || cfg_.normals == NormalMethod::Sobel) && vol.data.size() != vol.size())
     throw Error("shade: volume " + vol.name + " has no data for gradient normals");
-  const std::vector<Normal> raw = normals(bp, vol);
-  const bool smoothing = cfg_.smooth_k == 3 || cfg_.smooth_k == 5;
-  const std::vector<Normal> smoothed = smoothing ? smooth(bp, raw) : std::vector<Normal>();
-  const std::vector<Normal>& n = smoothing ? smoothed : raw;
-  // White material: every hit is lit as rgb 255 (alpha kept), so the hit value's steps from
-  // voxel layer to voxel layer do not show.
-  const uint32_t material = cfg_.white_material ? 0x00FFFFFFu : 0u;
+}
+
+void Shade::run(BasePlaneImage& bp, const Volume& vol) const {
+  if (!cfg_.shade) return;
+  check(bp, vol);
+  const std::vector<Normal> n = smooth(bp, normals(bp, vol));
   for (size_t i = 0; i < bp.px.size(); ++i)
-    if (bp.px[i].hit()) bp.px[i].rgba = phong(bp.px[i].rgba | material, n[i]);
+    if (bp.px[i].hit()) bp.px[i].rgba = lit(bp.px[i].rgba, n[i]);
 }
 
 }  // namespace tvr
