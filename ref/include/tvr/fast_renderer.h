@@ -25,9 +25,14 @@ class PreparedVolume {
   const Volume& volume() const { return vol_; }
   // The brick map (BrickScan), built on first use.
   const BrickMap& bricks();
-  // The voxels in (a, b, k) order for principal axis k_axis (a fastest), built on first use
-  // (for k_axis = 2 the volume's own voxels).
-  const uint8_t* permuted(uint32_t k_axis);
+  // The voxels in (a, b, k) order for principal axis k_axis: a fastest, rows of Na voxels,
+  // slices `slice` bytes apart (Na Nb rounded up to an odd number of cache lines); built on
+  // first use.
+  struct Permuted {
+    const uint8_t* vox;
+    size_t slice;
+  };
+  Permuted permuted(uint32_t k_axis);
   // ms spent preparing so far (brick map, permuted copies).
   double prepare_ms() const { return prepare_ms_; }
 

@@ -45,7 +45,7 @@ struct Frame {
   const FrameConfig& cfg;
   int32_t na, nb, nk;
   uint32_t lanes, lb;
-  const uint8_t* vox;               // the volume in (a, b, k) order
+  const uint8_t* vox;               // the volume in (a, b, k) order (PreparedVolume::permuted)
   std::vector<int32_t> tpl_a, tpl_b;
   std::vector<uint32_t> k_of_s;     // k at step s
   std::vector<ptrdiff_t> offset;    // tpl_a[s] + Na * (tpl_b[s] + Nb * k(s))
@@ -59,7 +59,7 @@ struct Frame {
   };
   std::array<Q8, 256> q8{};  // composite: q8 of the TF entry's alpha, r, g, b
 
-  Frame(const FrameConfig& c, const BrickMap& bricks, const uint8_t* voxels) : cfg(c), vox(voxels) {
+  Frame(const FrameConfig& c, const BrickMap& bricks, const PreparedVolume::Permuted& voxels) : cfg(c), vox(voxels.vox) {
     const Axes ax(cfg.k_axis);
     na = int32_t(cfg.dims[ax.a]);
     nb = int32_t(cfg.dims[ax.b]);
@@ -77,7 +77,7 @@ struct Frame {
     for (int32_t s = 0; s < nk; ++s) {
       const uint32_t k = cfg.k_dir ? uint32_t(nk - 1 - s) : uint32_t(s);
       k_of_s[size_t(s)] = k;
-      offset[size_t(s)] = ptrdiff_t(tpl_a[size_t(s)]) + ptrdiff_t(na) * (ptrdiff_t(tpl_b[size_t(s)]) + ptrdiff_t(nb) * k);
+      offset[size_t(s)] = ptrdiff_t(tpl_a[size_t(s)]) + ptrdiff_t(na) * tpl_b[size_t(s)] + ptrdiff_t(voxels.slice * k);
     }
 
     std::array<uint32_t, 257> alpha_prefix{};
@@ -202,6 +202,113 @@ inline void leap(Lane* lanes, uint32_t n) {
   }
 }
 
+// A bundle's lanes: reset, a step of every lane or of one, a leap, each lane's result.
+template <Mode M, bool SV, uint32_t P>
+struct Lanes {
+  Lane lane[P];
+
+  void reset(uint32_t live) {
+    for (uint32_t l = 0; l < P; ++l) {
+      lane[l] = Lane{};
+      lane[l].done = l >= live;
+    }
+  }
+  void sample(const Frame& f, const uint8_t* v, uint32_t s, uint32_t& not_done) {
+    for (uint32_t l = 0; l < P; ++l) tvr::sample<M, SV>(f, lane[l], v[l], s, not_done);
+  }
+  void sample_one(const Frame& f, uint32_t l, uint32_t v, uint32_t s, uint32_t& not_done) {
+    tvr::sample<M, SV>(f, lane[l], v, s, not_done);
+  }
+  void leap(uint32_t n) { tvr::leap<M, P>(lane, n); }
+  const Lane* lanes() const { return lane; }
+  Lane result(uint32_t l) const { return lane[l]; }
+};
+
+constexpr uint32_t pow2_at_least(uint32_t n) { return n <= 1 ? 1 : 2 * pow2_at_least((n + 1) / 2); }
+
+// V lanes of int32 as one vector (GCC's vector extension), V = 1, 2, 4 or 8.
+template <uint32_t V>
+struct VecOf;
+template <>
+struct VecOf<1> {
+  typedef int32_t type __attribute__((vector_size(4)));
+};
+template <>
+struct VecOf<2> {
+  typedef int32_t type __attribute__((vector_size(8)));
+};
+template <>
+struct VecOf<4> {
+  typedef int32_t type __attribute__((vector_size(16)));
+};
+template <>
+struct VecOf<8> {
+  typedef int32_t type __attribute__((vector_size(32)));
+};
+
+// Composite: each quantity of every lane in one vector (of V >= P lanes, the lanes from P on
+// done from the start), so that a step of the bundle is vector arithmetic; the same integers
+// as sample<Composite> (every value below 2^25). done is all ones or zero.
+template <uint32_t P>
+struct Lanes<Mode::Composite, false, P> {
+  static constexpr uint32_t V = pow2_at_least(P);
+  using Vec = typename VecOf<V>::type;
+  Vec acc_a, acc_r, acc_g, acc_b, hit_s, done;
+
+  void reset(uint32_t live) {
+    acc_a = acc_r = acc_g = acc_b = done = Vec{};
+    hit_s = Vec{} + kNoHit;
+    for (uint32_t l = 0; l < V; ++l) done[l] = l >= live ? -1 : 0;
+  }
+  // Alpha 0 (or a lane that is done) gives w = 0 and adds nothing, as in the model.
+  void add(const Frame& f, Vec qa, Vec qr, Vec qg, Vec qb, int32_t s, uint32_t& not_done) {
+    qa &= ~done;
+    const Vec first = (hit_s == kNoHit) & (qa != 0);
+    hit_s = (hit_s & ~first) | (s & first);
+    const Vec w = ((65536 - acc_a) * qa) >> 8;
+    acc_r += (w * qr) >> 8;
+    acc_g += (w * qg) >> 8;
+    acc_b += (w * qb) >> 8;
+    acc_a += w;
+    const Vec now = ~done & (acc_a >= int32_t(f.cfg.opacity_limit));
+    done |= now;
+    int32_t ended = 0;
+    for (uint32_t l = 0; l < V; ++l) ended -= now[l];
+    not_done -= uint32_t(ended);
+  }
+  void sample(const Frame& f, const uint8_t* v, uint32_t s, uint32_t& not_done) {
+    Vec qa{}, qr{}, qg{}, qb{};
+    for (uint32_t l = 0; l < P; ++l) {
+      const Frame::Q8 q = f.q8[v[l]];
+      qa[l] = q.a;
+      qr[l] = q.r;
+      qg[l] = q.g;
+      qb[l] = q.b;
+    }
+    add(f, qa, qr, qg, qb, int32_t(s), not_done);
+  }
+  void sample_one(const Frame& f, uint32_t l, uint32_t v, uint32_t s, uint32_t& not_done) {
+    const Frame::Q8 q = f.q8[v];
+    Vec qa{}, qr{}, qg{}, qb{};
+    qa[l] = q.a;
+    qr[l] = q.r;
+    qg[l] = q.g;
+    qb[l] = q.b;
+    add(f, qa, qr, qg, qb, int32_t(s), not_done);
+  }
+  void leap(uint32_t) {}
+  const Lane* lanes() const { return nullptr; }  // empty() reads only the brick map
+  Lane result(uint32_t l) const {
+    Lane r;
+    r.acc_a = uint32_t(acc_a[l]);
+    r.acc_r = uint32_t(acc_r[l]);
+    r.acc_g = uint32_t(acc_g[l]);
+    r.acc_b = uint32_t(acc_b[l]);
+    r.hit_s = hit_s[l];
+    return r;
+  }
+};
+
 // LeapTraverser::empty for the bricks of a bundle at (a_lo, b, k): P lanes span at most two
 // bricks along a when P <= B (f.narrow), looked up without a loop. full: every lane is on the
 // base plane (else, for MIP and MinIP, the lanes past its edge hold the start values 0 and 255).
@@ -297,7 +404,7 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
   const FrameConfig& cfg = f.cfg;
   const uint32_t per_row = (cfg.bp_w + P - 1) / P;
   const int32_t na = f.na, nb = f.nb;
-  Lane lanes[P];
+  Lanes<M, SV, P> lanes;
   uint64_t samples = 0, leaps = 0, leap_steps = 0, early = 0;
   for (uint32_t r = r0; r < r1; ++r) {
     const int32_t j = cfg.j0 + int32_t(r);
@@ -306,10 +413,7 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
       const uint32_t col = n * P;
       const int32_t i_lo = cfg.i0 + int32_t(col), i_hi = i_lo + int32_t(P) - 1;
       const uint32_t live = std::min(P, cfg.bp_w - col);
-      for (uint32_t l = 0; l < P; ++l) {
-        lanes[l] = Lane{};
-        lanes[l].done = l >= live;
-      }
+      lanes.reset(live);
       uint32_t not_done = live;
 
       // Section 4: the interval.
@@ -346,7 +450,7 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
           do {
             const uint8_t* v = f.vox + (base + f.offset[s]);
             prefetch_ahead(v);
-            for (uint32_t l = 0; l < P; ++l) sample<M, SV>(f, lanes[l], v[l], s, not_done);
+            lanes.sample(f, v, s, not_done);
             samples += P;
             ++s;
           } while (s < run_end && not_done != 0);
@@ -356,10 +460,10 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
         if (cfg.leap && a_lo >= 0 && a_lo + int32_t(P) <= na) {
           const int32_t b = j + f.tpl_b[s];
           const uint32_t s_next = std::min(boundary(f, s, i_lo, j, a_lo, b), s_end);
-          if (empty<M, P>(f, lanes, live == P, a_lo, b, f.k_of_s[s])) {
+          if (empty<M, P>(f, lanes.lanes(), live == P, a_lo, b, f.k_of_s[s])) {
             ++leaps;
             leap_steps += s_next - s;
-            leap<M, P>(lanes, s_next - s);
+            lanes.leap(s_next - s);
             s = s_next;
             after_leap = SV;
             continue;
@@ -369,7 +473,7 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
         if (SV && after_leap) {  // every lane was inside at the leap's last step
           after_leap = false;
           const uint8_t* v = f.vox + (base + f.offset[s - 1]);
-          for (uint32_t l = 0; l < P; ++l) sample<M, SV>(f, lanes[l], v[l], s - 1, not_done);
+          lanes.sample(f, v, s - 1, not_done);
           samples += P;
           continue;
         }
@@ -377,11 +481,11 @@ void render_rows(const Frame& f, uint32_t r0, uint32_t r1, BasePlaneImage& bp, F
         const ptrdiff_t at = base + f.offset[s];
         prefetch_ahead(f.vox + at);
         const uint32_t l0 = uint32_t(std::clamp(-a_lo, 0, int32_t(P))), l1 = uint32_t(std::clamp(na - a_lo, 0, int32_t(P)));
-        for (uint32_t l = l0; l < l1; ++l) sample<M, SV>(f, lanes[l], f.vox[at + ptrdiff_t(l)], s, not_done);
+        for (uint32_t l = l0; l < l1; ++l) lanes.sample_one(f, l, f.vox[at + ptrdiff_t(l)], s, not_done);
         samples += l1 > l0 ? l1 - l0 : 0;
         ++s;
       }
-      for (uint32_t l = 0; l < live; ++l) out[col + l] = pixel<M, SV>(f, lanes[l], i_lo + int32_t(l), j);
+      for (uint32_t l = 0; l < live; ++l) out[col + l] = pixel<M, SV>(f, lanes.result(l), i_lo + int32_t(l), j);
     }
   }
   st.bundles += uint64_t(r1 - r0) * per_row;
@@ -610,26 +714,29 @@ const BrickMap& PreparedVolume::bricks() {
   return bricks_;
 }
 
-const uint8_t* PreparedVolume::permuted(uint32_t k_axis) {
-  if (k_axis == 2) return vol_.data.data();  // (a, b, k) = (x, y, z): the volume as it is
+PreparedVolume::Permuted PreparedVolume::permuted(uint32_t k_axis) {
+  const Axes ax(k_axis);
+  const size_t n[3] = {size_t(vol_.dims[0]), size_t(vol_.dims[1]), size_t(vol_.dims[2])};
+  const size_t na = n[ax.a], nb = n[ax.b], nk = n[ax.k];
+  // A whole number of cache lines, odd: a walk's steps from slice to slice (at a power-of-two
+  // distance, as Na Nb often is) would fall into a few cache sets and evict each other.
+  const size_t lines = (na * nb + 63) / 64, slice = (lines | 1) * 64;
   std::vector<uint8_t>& p = permuted_[k_axis % 3];
   if (p.empty() && vol_.size() > 0) {
     const auto t0 = Clock::now();
-    const Axes ax(k_axis);
-    const size_t n[3] = {size_t(vol_.dims[0]), size_t(vol_.dims[1]), size_t(vol_.dims[2])};
     const size_t stride[3] = {1, n[0], n[0] * n[1]};
-    const size_t na = n[ax.a], nb = n[ax.b], nk = n[ax.k];
     const size_t sa = stride[ax.a], sb = stride[ax.b], sk = stride[ax.k];
-    p.resize(vol_.size());
-    uint8_t* out = p.data();
-    for (size_t k = 0; k < nk; ++k)
+    p.resize(slice * nk);
+    for (size_t k = 0; k < nk; ++k) {
+      uint8_t* out = p.data() + k * slice;
       for (size_t b = 0; b < nb; ++b) {
         const uint8_t* in = vol_.data.data() + k * sk + b * sb;
         for (size_t a = 0; a < na; ++a) *out++ = in[a * sa];
       }
+    }
     prepare_ms_ += ms_since(t0);
   }
-  return p.data();
+  return {p.data(), slice};
 }
 
 FastRenderer::FastRenderer(const Volume& vol, int threads) : prepared_(vol) {

@@ -92,25 +92,32 @@ void configure_shading(FrameConfig& cfg, const Volume& vol, const ViewBasis& bas
 }
 
 Normal normalize_q14(const Normal& n, const std::array<uint32_t, kRsqrtLutSize>& rsqrt) {
-  int64_t v[3] = {n[0], n[1], n[2]};
-  int64_t m = 0;
-  for (int64_t c : v) m = std::max(m, c < 0 ? -c : c);
+  int64_t x = n[0], y = n[1], z = n[2];
+  const int64_t m = std::max({x < 0 ? -x : x, y < 0 ? -y : y, z < 0 ? -z : z});
   if (m == 0) return {0, 0, 0};
   // Bring the largest magnitude into [2^11, 2^12) by one shift of all components: with
   // m in [2^t, 2^(t+1)), up by 11 - t or down by t - 11.
-  // (Shifts by 0 instead of branches: the magnitudes vary from pixel to pixel.)
   const int t = 63 - __builtin_clzll(uint64_t(m));
-  const int up = std::max(0, 11 - t), down = std::max(0, t - 11);
-  for (int64_t& c : v) c = (c * (int64_t(1) << up)) >> down;
+  if (t < 11) {
+    const int64_t up = int64_t(1) << (11 - t);
+    x *= up;
+    y *= up;
+    z *= up;
+  } else {
+    x >>= t - 11;
+    y >>= t - 11;
+    z >>= t - 11;
+  }
   // One more halving brings r = N.N into the table's range [2^22, 2^24).
-  const int half = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] >= (int64_t(1) << 24) ? 1 : 0;
-  for (int64_t& c : v) c >>= half;
-  const int64_t r = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  if (x * x + y * y + z * z >= (int64_t(1) << 24)) {
+    x >>= 1;
+    y >>= 1;
+    z >>= 1;
+  }
+  const int64_t r = x * x + y * y + z * z;
   const int64_t idx = std::clamp<int64_t>((r >> 15) - 128, 0, kRsqrtLutSize - 1);
   const int64_t k = rsqrt[size_t(idx)];
-  Normal out;
-  for (int c = 0; c < 3; ++c) out[c] = int32_t((v[c] * k + (1 << 15)) >> 16);
-  return out;
+  return {int32_t((x * k + (1 << 15)) >> 16), int32_t((y * k + (1 << 15)) >> 16), int32_t((z * k + (1 << 15)) >> 16)};
 }
 
 Normal Shade::gradient(const Volume& vol, int a, int b, int k) const {
@@ -167,24 +174,24 @@ Normal Shade::normal_at(const BasePlaneImage& bp, const Volume& vol, int c, int 
   }
 
   // Sub-voxel depths are U8.8 steps.
-  const int depth_unit = cfg_.subvoxel ? 256 : 1;
-  // E, N, W, S: scaled hit-position differences, valid when hit and close in depth.
-  static const int kDc[4] = {1, 0, -1, 0}, kDr[4] = {0, 1, 0, -1};
+  const int64_t max_dt = int64_t(cfg_.max_jump) * (cfg_.subvoxel ? 256 : 1);
+  // E, N, W, S: scaled hit-position differences, valid (ok) when hit and close in depth;
+  // zero when not valid.
   Vec64 d[4];
   bool ok[4];
-  for (int q = 0; q < 4; ++q) {
-    const int cq = c + kDc[q], rq = r + kDr[q];
-    ok[q] = false;
+  const auto neighbour = [&](int q, int dc, int dr) {
+    const int cq = c + dc, rq = r + dr;
     d[q] = {{0, 0, 0}};
-    if (cq < 0 || rq < 0 || cq >= w || rq >= h) continue;
+    ok[q] = false;
+    if (cq < 0 || rq < 0 || cq >= w || rq >= h) return;
     const BpPixel& o = bp.at(cq, rq);
     const int64_t dt = int64_t(o.depth) - int64_t(p.depth);
-    if (!o.hit() || std::abs(dt) > int64_t(cfg_.max_jump) * depth_unit) continue;
+    if (!o.hit() || std::abs(dt) > max_dt) return;
     ok[q] = true;
     if (cfg_.subvoxel) {
       // Points on the rays (i, j) + t (m_a, m_b, +-1) at the crossings, in 1/256 voxel.
-      const int64_t da = 256 * kDc[q] + ((int64_t(cfg_.slope[0]) * dt + (1 << 15)) >> 16);
-      const int64_t db = 256 * kDr[q] + ((int64_t(cfg_.slope[1]) * dt + (1 << 15)) >> 16);
+      const int64_t da = 256 * dc + ((int64_t(cfg_.slope[0]) * dt + (1 << 15)) >> 16);
+      const int64_t db = 256 * dr + ((int64_t(cfg_.slope[1]) * dt + (1 << 15)) >> 16);
       const int64_t dk = cfg_.k_dir ? -dt : dt;
       d[q] = {{(da * cfg_.normal_scale[0] + 128) >> 8, (db * cfg_.normal_scale[1] + 128) >> 8,
                (dk * cfg_.normal_scale[2] + 128) >> 8}};
@@ -192,33 +199,33 @@ Normal Shade::normal_at(const BasePlaneImage& bp, const Volume& vol, int c, int 
       d[q] = {{(int64_t(o.hit_a) - p.hit_a) * cfg_.normal_scale[0], (int64_t(o.hit_b) - p.hit_b) * cfg_.normal_scale[1],
                (int64_t(o.hit_k) - p.hit_k) * cfg_.normal_scale[2]}};
     }
-  }
-  // The five polygons: four triangles around P, and the quad (E, N, W, S).
+  };
+  neighbour(0, 1, 0);
+  neighbour(1, 0, 1);
+  neighbour(2, -1, 0);
+  neighbour(3, 0, -1);
+  // The five polygons: four triangles around P (q, q+1), and the quad (E, N, W, S); a
+  // triangle with a side that is not valid is zero, as its zero side makes it.
   Vec64 poly[5];
-  bool use[5];
-  for (int q = 0; q < 4; ++q) {
-    use[q] = ok[q] && ok[(q + 1) % 4];
-    poly[q] = use[q] ? cross(d[q], d[(q + 1) % 4]) : Vec64{{0, 0, 0}};
-  }
-  use[4] = ok[0] && ok[1] && ok[2] && ok[3];
+  for (int q = 0; q < 4; ++q) poly[q] = cross(d[q], d[(q + 1) % 4]);
+  const bool quad = ok[0] && ok[1] && ok[2] && ok[3];
   poly[4] = {{0, 0, 0}};
-  if (use[4]) {
+  if (quad) {
     const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
     const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
     poly[4] = cross(ew, ns);
   }
   Vec64 sum{{0, 0, 0}};
-  for (int q = 0; q < 5; ++q) {
-    if (!use[q]) continue;
-    if (cfg_.normals == NormalMethod::PolygonMean) {
-      // The seed's mean: each polygon's unit normal counts once.
+  if (cfg_.normals == NormalMethod::PolygonMean) {
+    // The seed's mean: each polygon's unit normal counts once (a zero polygon not at all).
+    for (int q = 0; q < 5; ++q) {
       const Normal x{int32_t(poly[q].c[0]), int32_t(poly[q].c[1]), int32_t(poly[q].c[2])};
       if (!(x[0] | x[1] | x[2])) continue;
       const Normal u = normalize_q14(x, cfg_.rsqrt);
       for (int i = 0; i < 3; ++i) sum.c[i] += u[i];
-    } else {
-      for (int i = 0; i < 3; ++i) sum.c[i] += poly[q].c[i];
     }
+  } else {
+    for (int i = 0; i < 3; ++i) sum.c[i] = poly[0].c[i] + poly[1].c[i] + poly[2].c[i] + poly[3].c[i] + poly[4].c[i];
   }
   if (cfg_.view[2] < 0)
     for (int64_t& x : sum.c) x = -x;
