@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <thread>
@@ -256,9 +258,11 @@ struct Lanes<Mode::Composite, false, P> {
   Vec acc_a, acc_r, acc_g, acc_b, hit_s, done;
 
   void reset(uint32_t live) {
-    acc_a = acc_r = acc_g = acc_b = done = Vec{};
+    acc_a = acc_r = acc_g = acc_b = Vec{};
     hit_s = Vec{} + kNoHit;
-    for (uint32_t l = 0; l < V; ++l) done[l] = l >= live ? -1 : 0;
+    int32_t d[V];
+    for (uint32_t l = 0; l < V; ++l) d[l] = l >= live ? -1 : 0;
+    std::memcpy(&done, d, sizeof done);
   }
   // Alpha 0 (or a lane that is done) gives w = 0 and adds nothing, as in the model.
   void add(const Frame& f, Vec qa, Vec qr, Vec qg, Vec qb, int32_t s, uint32_t& not_done) {
@@ -277,6 +281,22 @@ struct Lanes<Mode::Composite, false, P> {
     not_done -= uint32_t(ended);
   }
   void sample(const Frame& f, const uint8_t* v, uint32_t s, uint32_t& not_done) {
+    if constexpr (P == 4) {
+      // The four entries (a, r, g, b in 16 bits each) transposed by interleaving.
+      typedef uint64_t U64x2 __attribute__((vector_size(16)));
+      typedef int16_t I16x8 __attribute__((vector_size(16)));
+      uint64_t e[4];
+      for (uint32_t l = 0; l < 4; ++l) std::memcpy(&e[l], &f.q8[v[l]], sizeof e[l]);
+      const I16x8 x = I16x8(U64x2{e[0], e[1]}), y = I16x8(U64x2{e[2], e[3]}), zero{};
+      const I16x8 lo = __builtin_shuffle(x, y, I16x8{0, 8, 1, 9, 2, 10, 3, 11});   // a0 a2 r0 r2 g0 g2 b0 b2
+      const I16x8 hi = __builtin_shuffle(x, y, I16x8{4, 12, 5, 13, 6, 14, 7, 15});  // a1 a3 r1 r3 g1 g3 b1 b3
+      const I16x8 ar = __builtin_shuffle(lo, hi, I16x8{0, 8, 1, 9, 2, 10, 3, 11});  // a0 a1 a2 a3 r0 r1 r2 r3
+      const I16x8 gb = __builtin_shuffle(lo, hi, I16x8{4, 12, 5, 13, 6, 14, 7, 15});
+      const I16x8 widen_lo{0, 8, 1, 9, 2, 10, 3, 11}, widen_hi{4, 12, 5, 13, 6, 14, 7, 15};
+      add(f, Vec(__builtin_shuffle(ar, zero, widen_lo)), Vec(__builtin_shuffle(ar, zero, widen_hi)),
+          Vec(__builtin_shuffle(gb, zero, widen_lo)), Vec(__builtin_shuffle(gb, zero, widen_hi)), int32_t(s), not_done);
+      return;
+    }
     Vec qa{}, qr{}, qg{}, qb{};
     for (uint32_t l = 0; l < P; ++l) {
       const Frame::Q8 q = f.q8[v[l]];
@@ -601,17 +621,36 @@ inline uint32_t bilinear(uint32_t p0, uint32_t p1, uint32_t p2, uint32_t p3, uin
   return uint32_t(e | (e >> 16) | (o << 8) | (o >> 8));
 }
 
-// warp_image on output rows y0 .. y1-1, the map evaluated by increments along each row.
+// The pixels x0 .. x1-1 of a row (x1 <= x0: none) outside which u0 + m x lies out of
+// [lo, hi]: a superset, widened by two pixels against rounding.
+std::pair<int, int> span_within(int64_t u0, int64_t m, int64_t lo, int64_t hi, int w) {
+  if (m == 0) return u0 >= lo && u0 <= hi ? std::pair<int, int>(0, w) : std::pair<int, int>(0, 0);
+  const double a = double(lo - u0) / double(m), b = double(hi - u0) / double(m);
+  const double x0 = std::floor(std::min(a, b)) - 2, x1 = std::ceil(std::max(a, b)) + 3;
+  return {int(std::clamp(x0, 0.0, double(w))), int(std::clamp(x1, 0.0, double(w)))};
+}
+
+// warp_image on output rows y0 .. y1-1, the map evaluated by increments along each row; the
+// pixels whose map falls well outside the bordered planes are background at once.
 void warp_rows(const FrameConfig& cfg, const Planes& planes, int y0, int y1, Image& img) {
   const int64_t pw = planes.pw, ph = planes.ph;
   const uint32_t* rgba = planes.rgba.get();
   const uint16_t* depth = planes.depth.get();
   const int64_t m00 = cfg.warp_m[0], m01 = cfg.warp_m[1], m10 = cfg.warp_m[2], m11 = cfg.warp_m[3];
   for (int64_t y = y0; y < y1; ++y) {
-    int64_t u = int64_t(cfg.warp_t[0]) + m01 * y, v = int64_t(cfg.warp_t[1]) + m11 * y;
+    const int64_t u0 = int64_t(cfg.warp_t[0]) + m01 * y, v0 = int64_t(cfg.warp_t[1]) + m11 * y;
     uint32_t* out_rgba = &img.rgba[size_t(y) * size_t(img.w)];
     uint16_t* out_depth = &img.depth[size_t(y) * size_t(img.w)];
-    for (int x = 0; x < img.w; ++x, u += m00, v += m10) {
+    // Every tap of the bordered plane has u, v in [-2, p + 1) pixels of 65536.
+    const auto [ua, ub] = span_within(u0, m00, -2 * 65536, (pw + 1) * 65536, img.w);
+    const auto [va, vb] = span_within(v0, m10, -2 * 65536, (ph + 1) * 65536, img.w);
+    const int x0 = std::max(ua, va), x1 = std::max(x0, std::min(ub, vb));
+    std::fill(out_rgba, out_rgba + x0, 0u);
+    std::fill(out_depth, out_depth + x0, kNoDepth);
+    std::fill(out_rgba + x1, out_rgba + img.w, 0u);
+    std::fill(out_depth + x1, out_depth + img.w, kNoDepth);
+    int64_t u = u0 + m00 * x0, v = v0 + m10 * x0;
+    for (int x = x0; x < x1; ++x, u += m00, v += m10) {
       const int64_t nc = ((u + (1 << 15)) >> 16) + 1, nr = ((v + (1 << 15)) >> 16) + 1;  // bordered plane
       const bool near_in = uint64_t(nc) < uint64_t(pw) && uint64_t(nr) < uint64_t(ph);
       const size_t near = size_t(nr * pw + nc);
