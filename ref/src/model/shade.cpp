@@ -206,20 +206,16 @@ Normal Shade::normal_at(const BasePlaneImage& bp, const Volume& vol, int c, int 
   neighbour(3, 0, -1);
   // The five polygons: four triangles around P (q, q+1), and the quad (E, N, W, S); a
   // triangle with a side that is not valid is zero, as its zero side makes it.
-  Vec64 poly[5];
-  for (int q = 0; q < 4; ++q) poly[q] = cross(d[q], d[(q + 1) % 4]);
   const bool quad = ok[0] && ok[1] && ok[2] && ok[3];
-  poly[4] = {{0, 0, 0}};
-  if (quad) {
-    const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
-    const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
-    poly[4] = cross(ew, ns);
-  }
+  const Vec64 ew{{d[0].c[0] - d[2].c[0], d[0].c[1] - d[2].c[1], d[0].c[2] - d[2].c[2]}};
+  const Vec64 ns{{d[1].c[0] - d[3].c[0], d[1].c[1] - d[3].c[1], d[1].c[2] - d[3].c[2]}};
+  const Vec64 poly[5] = {cross(d[0], d[1]), cross(d[1], d[2]), cross(d[2], d[3]), cross(d[3], d[0]),
+                         quad ? cross(ew, ns) : Vec64{{0, 0, 0}}};
   Vec64 sum{{0, 0, 0}};
   if (cfg_.normals == NormalMethod::PolygonMean) {
     // The seed's mean: each polygon's unit normal counts once (a zero polygon not at all).
-    for (int q = 0; q < 5; ++q) {
-      const Normal x{int32_t(poly[q].c[0]), int32_t(poly[q].c[1]), int32_t(poly[q].c[2])};
+    for (const Vec64& pq : poly) {
+      const Normal x{int32_t(pq.c[0]), int32_t(pq.c[1]), int32_t(pq.c[2])};
       if (!(x[0] | x[1] | x[2])) continue;
       const Normal u = normalize_q14(x, cfg_.rsqrt);
       for (int i = 0; i < 3; ++i) sum.c[i] += u[i];
