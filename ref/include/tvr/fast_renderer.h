@@ -2,7 +2,8 @@
 // CPU rather than after the RTL's stages: the volume prepared once (brick map, one copy per
 // principal axis in (a, b, k) order) and reused by every frame; per-mode templated ray loops
 // with per-frame offset tables; the same bundle walk and leaping as LeapTraverser, so the
-// counters agree too; base-plane rows, shading and warp on a thread pool. `tvr --engine fast`
+// counters agree too; base-plane rows, shading and warp as phases of one job on a thread pool
+// (one wake-up per frame, no halo rows). `tvr --engine fast`
 // (the default); tests/ref/test_fast.cpp checks it against the stage model.
 #pragma once
 #include <array>

@@ -265,8 +265,8 @@ struct Lanes<Mode::Composite, false, P> {
     std::memcpy(&done, d, sizeof done);
   }
   // Alpha 0 (or a lane that is done) gives w = 0 and adds nothing, as in the model.
-  void add(const Frame& f, Vec qa, Vec qr, Vec qg, Vec qb, int32_t s, uint32_t& not_done) {
-    qa &= ~done;
+  void add(const Frame& f, const Vec& alpha, const Vec& qr, const Vec& qg, const Vec& qb, int32_t s, uint32_t& not_done) {
+    const Vec qa = alpha & ~done;
     const Vec first = (hit_s == kNoHit) & (qa != 0);
     hit_s = (hit_s & ~first) | (s & first);
     const Vec w = ((65536 - acc_a) * qa) >> 8;
@@ -379,7 +379,7 @@ inline uint32_t boundary(const Frame& f, uint32_t s, int32_t i_lo, int32_t j, in
 }
 
 template <Mode M, bool SV>
-BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
+inline BpPixel pixel(const Frame& f, const Lane& l, int32_t a, int32_t j) {
   BpPixel p;
   if (l.hit_s != kNoHit) {
     const size_t s = size_t(l.hit_s);
