@@ -770,7 +770,12 @@ PreparedVolume::Permuted PreparedVolume::permuted(uint32_t k_axis) {
       uint8_t* out = p.data() + k * slice;
       for (size_t b = 0; b < nb; ++b) {
         const uint8_t* in = vol_.data.data() + k * sk + b * sb;
-        for (size_t a = 0; a < na; ++a) *out++ = in[a * sa];
+        if (sa == 1) {  // k along z: the rows as they are
+          std::memcpy(out, in, na);
+          out += na;
+        } else {
+          for (size_t a = 0; a < na; ++a) *out++ = in[a * sa];
+        }
       }
     }
     prepare_ms_ += ms_since(t0);
