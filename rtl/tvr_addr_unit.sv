@@ -42,7 +42,8 @@ module tvr_addr_unit #(
   // events
   output logic [$clog2(Lanes+1)-1:0] evt_samples_o,   // voxel requests this cycle, 0..P
   output logic                      evt_stall_req_o,
-  output logic                      evt_stall_rsp_o
+  output logic                      evt_stall_rsp_o,
+  output logic                      fault_rsp_o   // a response found its bank's FIFO full
 );
   localparam int unsigned BankW     = (Lanes > 1) ? $clog2(Lanes) : 1;
   localparam int unsigned LanesLog2 = $clog2(Lanes);
@@ -207,7 +208,11 @@ module tvr_addr_unit #(
   assign evt_stall_req_o = in_valid_i && !in_ready_o;
   assign evt_stall_rsp_o = meta_valid && head_sample && !have_all;
 
+  // The credits keep a response FIFO from filling: a response that finds it full is a fault.
+  assign fault_rsp_o = |(mc_rsp_valid_i & rsp_full);
+  `TVR_ASSERT(RspFifoRoom, !fault_rsp_o)
+
   logic unused;
-  assign unused = ^{cfg_i, meta_count, meta_full, meta_empty, rsp_ready, rsp_full, rsp_empty,
+  assign unused = ^{cfg_i, meta_count, meta_full, meta_empty, rsp_ready, rsp_empty,
                     rsp_count};
 endmodule

@@ -11,7 +11,10 @@
 //   - cfg_err_o: the code of the first failing check, in the order of FrameConfig::validate(),
 //     registered (it follows the registers by one cycle; CTRL.START comes at least two cycles
 //     after the last configuration write, so it sees them all).
-//   - CTRL.START (bit 0) and CTRL.SCAN (bit 1) become one-cycle pulses when not BUSY.
+//   - CTRL.START (bit 0) and CTRL.SCAN (bit 1) become one-cycle pulses when not BUSY;
+//     CTRL.ABORT (bit 2) a pulse when BUSY; CTRL.CLEAR (bit 3) clears the sticky faults.
+//   - STATUS[7:4]: sticky faults (tvr_pkg Status*), set by the fault_i pulses.
+//   - WATCHDOG (23:0, a frame constant like the configuration): watchdog_o.
 //   - LUT_DATA drives lut_wr_o for one cycle with the LUT_ADDR table/index, then index + 1.
 //   - Writing VOL_DIMS, VOL_SY or VOL_SZ with a different value, and any volume write
 //     (vol_wr_i), clear BRICKS_VALID; scan_done_i (a brick map built) sets it.
@@ -62,6 +65,8 @@ module tvr_csr #(
   output logic        start_o,         // pulse: CTRL.START while idle
   output logic        scan_o,          // pulse: CTRL.SCAN while idle
   output logic [7:0]  cfg_err_o,       // 0: configuration valid, else the error code
+  output logic        abort_o,         // pulse: CTRL.ABORT while busy
+  output logic [23:0] watchdog_o,      // WATCHDOG: cycles without a memory answer, 0: off
   output logic        bricks_valid_o,
   // from the sequencer
   input  logic        busy_i,          // a frame or a scan is running
@@ -70,6 +75,7 @@ module tvr_csr #(
   input  logic [7:0]  frame_err_i,     // with frame_end_i: 0 or the error code
   input  logic        scan_done_i,     // pulse: the brick map is built (a clean scan or volume load)
   input  logic        vol_wr_i,        // a volume write: the brick map is stale until rebuilt
+  input  logic [3:0]  fault_i,         // pulses: STATUS[7:4] faults (response FIFO, id FIFO, bundles, watchdog)
   // counter events, one cycle each
   input  logic [$clog2(Lanes+1)-1:0] evt_samples_i,  // 0..P voxel reads this cycle
   input  logic        evt_leap_i,
@@ -117,6 +123,7 @@ module tvr_csr #(
       tvr_pkg::RegSliceTx, tvr_pkg::RegSliceTy, tvr_pkg::RegSliceTz:
                              reg_mask = 32'hFFFF_FFFF;
       tvr_pkg::RegLutAddr:   reg_mask = 32'h0003_03FF;
+      tvr_pkg::RegWatchdog:  reg_mask = 32'h00FF_FFFF;
       default:               reg_mask = 32'h0000_0000;
     endcase
   endfunction
@@ -443,6 +450,8 @@ module tvr_csr #(
     cfg_o.slice_tz      = r_slice_tz;
   end
 
+  assign watchdog_o = regs_q[(tvr_pkg::RegWatchdog / 4) * 32 +: 24];
+
   // ---------------------------------------------------------------- LUT write port
   // One cycle after an accepted LUT_DATA write: wdata_q and LUT_ADDR still hold that write
   // (the W channel reloads wdata_q at the earliest at the end of this cycle, and LUT_ADDR
@@ -460,18 +469,29 @@ module tvr_csr #(
   // ---------------------------------------------------------------- control and status
   logic ctrl_fire;
   assign ctrl_fire = wr_fire && wr_ctrl && !busy_i;
-  logic start_q, scan_q;
+  logic start_q, scan_q, abort_q, clear_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       start_q <= 1'b0;
       scan_q  <= 1'b0;
+      abort_q <= 1'b0;
+      clear_q <= 1'b0;
     end else begin
-      start_q <= ctrl_fire && wdata_q[0];
-      scan_q  <= ctrl_fire && wdata_q[1] && !wdata_q[0];
+      start_q <= ctrl_fire && wdata_q[tvr_pkg::CtrlStart];
+      scan_q  <= ctrl_fire && wdata_q[tvr_pkg::CtrlScan] && !wdata_q[tvr_pkg::CtrlStart];
+      abort_q <= wr_fire && wr_ctrl && busy_i && wdata_q[tvr_pkg::CtrlAbort];
+      clear_q <= wr_fire && wr_ctrl && wdata_q[tvr_pkg::CtrlClear];
     end
   end
   assign start_o = start_q;
   assign scan_o  = scan_q;
+  assign abort_o = abort_q;
+
+  logic [3:0] faults_q;  // sticky
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) faults_q <= '0;
+    else faults_q <= (clear_q ? 4'd0 : faults_q) | fault_i;
+  end
 
   logic done_q, error_q;
   logic [7:0] err_code_q;
@@ -672,7 +692,7 @@ module tvr_csr #(
     end else if (rd_page0 && rd_idx == LutSlot) begin
       rd_value = {14'd0, lut_addr_sel_q, 6'd0, lut_addr_idx_q};
     end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegStatus) begin
-      rd_value = {16'd0, err_code_q, 4'd0, bricks_valid_q, error_q, done_q, busy_i};
+      rd_value = {16'd0, err_code_q, faults_q, bricks_valid_q, error_q, done_q, busy_i};
     end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegId) begin
       rd_value = tvr_pkg::IdValue;
     end else if (rd_page0 && rd_aligned && rd_slot == tvr_pkg::RegParams) begin

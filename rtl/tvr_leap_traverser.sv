@@ -249,10 +249,10 @@ module tvr_leap_traverser #(
       if (bm_we_i) bm_q[bm_addr_i] <= bm_data_i;
     end
 
-    // Alpha > 0 bits from TF LUT writes.
-    always_ff @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) alpha_nz_q <= '0;
-      else if (lut_wr_i.we && lut_wr_i.sel == tvr_pkg::LutTf && lut_wr_i.idx[9:8] == 2'd0)
+    // Alpha > 0 bits from TF LUT writes. Like the TF RAM they mirror they have no reset, so
+    // an abort (which resets the datapath) keeps them.
+    always_ff @(posedge clk_i) begin
+      if (lut_wr_i.we && lut_wr_i.sel == tvr_pkg::LutTf && lut_wr_i.idx[9:8] == 2'd0)
         alpha_nz_q[lut_wr_i.idx[7:0]] <= lut_wr_i.data[31:24] != 8'd0;
     end
 

@@ -6,6 +6,11 @@
 //   register (no added latency). Response data is broadcast; rsp_valid selects the client.
 //   While a bank's request waits for mem_req_ready the grant is held, so the address at the
 //   memory port stays stable until it is accepted.
+//   drain_i (an abort): no new grants; a held request still waits to be accepted, and the
+//   responses still in flight still pop their ids. holding_o: a bank holds a request;
+//   idle_o: no bank holds a request or an id.
+//   A response that finds its bank's id FIFO empty (a memory answering a request nobody made)
+//   goes to no client and raises fault_id_o for that cycle (an assertion in simulation).
 //   Twin in ref/: none (the reference reads memory directly); the testbench checks it through
 //   whole frames (tests/image) under random latency and stalls.
 module tvr_mem_arbiter #(
@@ -27,12 +32,22 @@ module tvr_mem_arbiter #(
   input  logic [Banks-1:0]       mem_req_ready_i,
   output logic [Banks*AddrW-1:0] mem_req_addr_o,
   input  logic [Banks-1:0]       mem_rsp_valid_i,
-  input  logic [Banks*8-1:0]     mem_rsp_data_i
+  input  logic [Banks*8-1:0]     mem_rsp_data_i,
+  // abort
+  input  logic drain_i,
+  output logic holding_o,
+  output logic idle_o,
+  output logic fault_id_o
 );
 
   localparam int unsigned IdW  = Clients > 1 ? $clog2(Clients) : 1;
 
   assign cl_rsp_data_o = mem_rsp_data_i;
+
+  logic [Banks-1:0] bank_idle, bank_hold, bank_fault;
+  assign holding_o  = |bank_hold;
+  assign idle_o     = &bank_idle;
+  assign fault_id_o = |bank_fault;
 
   for (genvar p = 0; p < Banks; p++) begin : g_bank
     // Grant: the first requesting client.
@@ -64,7 +79,7 @@ module tvr_mem_arbiter #(
     logic           full, push, pop, ids_ready, ids_valid, ids_empty;
     logic [$clog2(Depth+1)-1:0] ids_count;
     assign push = mem_req_valid_o[p] && mem_req_ready_i[p];
-    assign pop  = mem_rsp_valid_i[p];
+    assign pop  = mem_rsp_valid_i[p] && !ids_empty;
     tvr_fifo_ram #(.Depth(Depth), .Width(IdW)) u_ids (
       .clk_i, .rst_ni,
       .in_valid_i  (push),
@@ -77,10 +92,14 @@ module tvr_mem_arbiter #(
       .full_o      (full),
       .empty_o     (ids_empty)
     );
-    logic ids_unused;  // ready is !full; a response always finds its id (valid)
-    assign ids_unused = ^{ids_ready, ids_valid, ids_count, ids_empty};
+    logic ids_unused;  // ready is !full; valid is !empty
+    assign ids_unused = ^{ids_ready, ids_valid, ids_count};
+    assign bank_fault[p] = mem_rsp_valid_i[p] && ids_empty;
+    assign bank_hold[p]  = hold_q;
+    assign bank_idle[p]  = ids_empty && !hold_q;
+    `TVR_ASSERT(RspHasId, !bank_fault[p])
 
-    assign mem_req_valid_o[p] = (any_req || hold_q) && !full;
+    assign mem_req_valid_o[p] = ((any_req && !drain_i) || hold_q) && !full;
     assign mem_req_addr_o[p*AddrW +: AddrW] = cl_req_addr_i[(32'(sel_id)*Banks + p)*AddrW +: AddrW];
 
     // Grant held while the memory stalls a request.
@@ -96,7 +115,7 @@ module tvr_mem_arbiter #(
     end
 
     for (genvar c = 0; c < Clients; c++) begin : g_client
-      assign cl_req_ready_o[c*Banks + p] = (hold_q ? hold_id_q == IdW'(c) : !higher_req[c]) &&
+      assign cl_req_ready_o[c*Banks + p] = (hold_q ? hold_id_q == IdW'(c) : !higher_req[c] && !drain_i) &&
                                            mem_req_ready_i[p] && !full;
       assign cl_rsp_valid_o[c*Banks + p] = pop && head_id == IdW'(c);
     end

@@ -69,6 +69,7 @@ package tvr_pkg;
   localparam logic [11:0] RegSliceTy    = 12'h0BC;
   localparam logic [11:0] RegSliceTz    = 12'h0C0;
   localparam logic [11:0] RegFeatures   = 12'h0C4;
+  localparam logic [11:0] RegWatchdog   = 12'h0C8;  // 23:0 cycles without a memory answer that end a frame, 0: off
   localparam logic [11:0] RegLutAddr    = 12'h0D0;
   localparam logic [11:0] RegLutData    = 12'h0D4;
   localparam logic [11:0] RegCntCycles  = 12'h100;
@@ -94,6 +95,24 @@ package tvr_pkg;
   localparam logic [7:0] ErrAxes     = 8'd6;  // k_axis = 3
   localparam logic [7:0] ErrParam    = 8'd7;  // opacity, smoothing threshold, light/view, scales or ka/kd/ks out of range
   localparam logic [7:0] ErrFeature  = 8'd8;  // a frame needs a part the build leaves out (FEATURES)
+  localparam logic [7:0] ErrAbort    = 8'd9;  // CTRL.ABORT ended the frame (or scan)
+  localparam logic [7:0] ErrWatchdog = 8'd10; // the memory left a request unanswered for WATCHDOG cycles
+
+  // CTRL bits (write 1): START, SCAN, ABORT (ends a running frame or scan), CLEAR (the faults).
+  localparam logic [4:0] CtrlStart = 5'd0;
+  localparam logic [4:0] CtrlScan  = 5'd1;
+  localparam logic [4:0] CtrlAbort = 5'd2;
+  localparam logic [4:0] CtrlClear = 5'd3;
+  // STATUS bits: BUSY, DONE, ERROR, BRICKS_VALID, then the sticky faults (set by the core,
+  // cleared by reset or CTRL.CLEAR), then the error code in 15:8.
+  localparam logic [4:0] StatusBusy        = 5'd0;
+  localparam logic [4:0] StatusDone        = 5'd1;
+  localparam logic [4:0] StatusError       = 5'd2;
+  localparam logic [4:0] StatusBricksValid = 5'd3;
+  localparam logic [4:0] StatusFaultRsp    = 5'd4;  // a memory response found a full response FIFO
+  localparam logic [4:0] StatusFaultId     = 5'd5;  // a memory response came with no request in flight
+  localparam logic [4:0] StatusFaultBundle = 5'd6;  // traverser and compositor counted different bundles
+  localparam logic [4:0] StatusFaultWatchdog = 5'd7; // the watchdog ended a frame (error 10)
 
   // The frame configuration as the registers hold it.
   typedef struct packed {

@@ -46,7 +46,9 @@ module tvr_raycaster #(
   output logic       evt_early_term_o,
   output logic       evt_bundle_o,
   output logic       evt_stall_req_o,
-  output logic       evt_stall_rsp_o
+  output logic       evt_stall_rsp_o,
+  output logic       fault_rsp_o,     // a memory response found its FIFO full (tvr_addr_unit)
+  output logic       fault_bundle_o   // the compositor ended a bundle the traverser never had
 );
   localparam int unsigned BundleW = 19;
   localparam int unsigned BmAddrW = 3 * (MaxDimLog2 - BrickLog2);
@@ -215,7 +217,8 @@ module tvr_raycaster #(
     .out_voxels_o    (au_out_voxels),
     .evt_samples_o   (au_samples),
     .evt_stall_req_o (au_stall_req),
-    .evt_stall_rsp_o (au_stall_rsp)
+    .evt_stall_rsp_o (au_stall_rsp),
+    .fault_rsp_o
   );
   assign evt_samples_o   = scan_mode ? '0 : au_samples;
   assign evt_stall_req_o = !scan_mode && au_stall_req;
@@ -322,6 +325,22 @@ module tvr_raycaster #(
     .bp_pixel_o,
     .frame_done_o  (comp_done)
   );
+
+  // Bundles in the traverser and compositor: one per dispatch, less one per END beat the
+  // compositor takes. An END with none in flight, or one left when the frame is done, is a
+  // fault.
+  logic [BundleW:0] bundles_q, bundles_d;
+  logic             bundle_in, bundle_out;
+  assign bundle_in  = bd_valid && bd_ready;
+  assign bundle_out = !scan_mode && au_out_valid && co_ready && au_out_beat.kind == tvr_pkg::BeatEnd;
+  assign bundles_d  = bundles_q + (BundleW+1)'(bundle_in) - (BundleW+1)'(bundle_out);
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) bundles_q <= '0;
+    else if (start_i) bundles_q <= '0;
+    else bundles_q <= bundles_d;
+  end
+  assign fault_bundle_o = (bundle_out && !bundle_in && bundles_q == '0) || (comp_done && bundles_d != '0);
+  `TVR_ASSERT(BundlesMatch, !fault_bundle_o)
 
   logic unused;
   assign unused = ^{cfg_i, sc_busy, sc_ready};

@@ -30,7 +30,8 @@ module tvr_shade #(
   input  logic [Lanes-1:0]          mc_req_ready_i,
   output logic [Lanes*MemAddrW-1:0] mc_req_addr_o,
   input  logic [Lanes-1:0]          mc_rsp_valid_i,
-  input  logic [Lanes*8-1:0]        mc_rsp_data_i
+  input  logic [Lanes*8-1:0]        mc_rsp_data_i,
+  output logic                      fault_rsp_o   // a response found its bank's FIFO full
 );
   logic active;
   assign active = cfg_i.shade &&
@@ -58,7 +59,7 @@ module tvr_shade #(
     .in_valid_i (n_in_valid), .in_ready_o (n_in_ready), .in_pixel_i (i_pixel),
     .out_valid_o (n_out_valid), .out_ready_i (n_out_ready), .out_rec_o (n_out),
     .mc_req_valid_o (req_valid), .mc_req_ready_i, .mc_req_addr_o,
-    .mc_rsp_valid_i, .mc_rsp_data_i
+    .mc_rsp_valid_i, .mc_rsp_data_i, .fault_rsp_o
   );
 
   tvr_skid #(.Width(tvr_pkg::ShadeRecW)) u_ns_skid (

@@ -32,7 +32,8 @@ module tvr_shade_gradient #(
   input  logic [Lanes-1:0]          mc_req_ready_i,
   output logic [Lanes*MemAddrW-1:0] mc_req_addr_o,
   input  logic [Lanes-1:0]          mc_rsp_valid_i,
-  input  logic [Lanes*8-1:0]        mc_rsp_data_i
+  input  logic [Lanes*8-1:0]        mc_rsp_data_i,
+  output logic                      fault_rsp_o   // a response found its bank's FIFO full
 );
   localparam int unsigned LgP   = $clog2(Lanes);
   localparam int unsigned BankW = (Lanes > 1) ? LgP : 1;
@@ -238,6 +239,11 @@ module tvr_shade_gradient #(
   assign out_valid_o = out_valid_q;
 
   logic unused;
-  assign unused = ^{cfg_i, rsp_in_ready, rsp_full, rsp_empty, rsp_count, pf_count, pf_in_ready, pf_empty,
+  // The outstanding counts keep a response FIFO from filling: a response that finds it full
+  // is a fault.
+  assign fault_rsp_o = |(mc_rsp_valid_i & rsp_full);
+  `TVR_ASSERT(RspFifoRoom, !fault_rsp_o)
+
+  assign unused = ^{cfg_i, rsp_in_ready, rsp_empty, rsp_count, pf_count, pf_in_ready, pf_empty,
                     g_addr, xyz_sum, tx[9:8], ty[9:8], tz[9:8], hy[9], hz[9]};
 endmodule

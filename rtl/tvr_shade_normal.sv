@@ -35,7 +35,8 @@ module tvr_shade_normal #(
   input  logic [Lanes-1:0]          mc_req_ready_i,
   output logic [Lanes*MemAddrW-1:0] mc_req_addr_o,
   input  logic [Lanes-1:0]          mc_rsp_valid_i,
-  input  logic [Lanes*8-1:0]        mc_rsp_data_i
+  input  logic [Lanes*8-1:0]        mc_rsp_data_i,
+  output logic                      fault_rsp_o   // a response found its bank's FIFO full
 );
   localparam int unsigned PixW = tvr_pkg::BpPixelW;
 
@@ -212,7 +213,7 @@ module tvr_shade_normal #(
     .in_valid_i (g_in_valid), .in_ready_o (g_in_ready), .in_pixel_i,
     .out_valid_o (g_valid), .out_ready_i (en), .out_pixel_o (g_pixel),
     .out_vec_o (g_vec), .out_zero_o (g_zero), .out_hit_o (g_hit),
-    .mc_req_valid_o, .mc_req_ready_i, .mc_req_addr_o, .mc_rsp_valid_i, .mc_rsp_data_i
+    .mc_req_valid_o, .mc_req_ready_i, .mc_req_addr_o, .mc_rsp_valid_i, .mc_rsp_data_i, .fault_rsp_o
   );
   assign in_ready_o = cfg_i.gradient ? g_in_ready : ring_in_ready;
 

@@ -26,7 +26,8 @@ module tvr_slice #(
   output logic [47:0]                 px_data_o,   // {depth, a, b, g, r}
   output logic                        px_sof_o,
   output logic                        px_eol_o,
-  output logic                        done_o
+  output logic                        done_o,
+  output logic                        fault_rsp_o   // a response found its bank's FIFO full
 );
   localparam int unsigned LgP   = $clog2(Lanes);
   localparam int unsigned BankW = (Lanes > 1) ? LgP : 1;
@@ -230,10 +231,15 @@ module tvr_slice #(
     end
   end
 
+  // The outstanding counts keep a response FIFO from filling: a response that finds it full
+  // is a fault.
+  assign fault_rsp_o = |(mc_rsp_valid_i & rsp_full);
+  `TVR_ASSERT(RspFifoRoom, !fault_rsp_o)
+
   // Unused: the other configuration fields, cell status outputs (credits bound every FIFO).
   logic unused;
   assign unused = ^{cfg_i, walk_x, walk_y, xyz_sum, rx[15:0], ry[15:0], rz[15:0], qx[31:8], qy[31:8], qz[31:8], wxyz[26:25],
-                    addr_full, tag_count, tag_full, tag_empty, rsp_in_ready, rsp_full, rsp_empty,
+                    addr_full, tag_count, tag_full, tag_empty, rsp_in_ready, rsp_empty,
                     ofifo_count, ofifo_full, ofifo_empty, acc_round[23:0]};
   logic [OutW*Lanes-1:0] unused_cnt;
   always_comb begin

@@ -5,7 +5,17 @@
 //     OP = slice               -> tvr_slice -> pixel stream
 //     render, leap, no bricks  -> tvr_raycaster brick scan first, then the render below
 //     render                   -> tvr_raycaster -> tvr_shade -> tvr_warp -> pixel stream
-//   DONE when the last pixel of the frame has been accepted on the stream. The brick map is
+//   DONE when the last pixel of the frame has been accepted on the stream.
+//   Abort: CTRL.ABORT, or the watchdog (WATCHDOG cycles in which requests are in flight and the
+//   memory neither accepts nor answers one), ends a frame or scan from any state:
+//     StAbort  no new memory requests; a request the memory is stalling waits to be accepted
+//     StDrain  the datapath (every stage, the stream's skid) held in reset while the reads in
+//              flight come back and are dropped; then DONE + ERROR (9 abort, 10 watchdog)
+//   The stream stops within 2 cycles of StDrain (a frame cut short, as by a reset); DONE comes
+//   once the memory has answered what it was asked. A memory that answers nothing for another
+//   WATCHDOG cycles in StAbort or StDrain (16M cycles when WATCHDOG is 0) is given up on: the
+//   arbiter is reset (its requests are forgotten) and the frame ends. The configuration, the
+//   LUTs and the brick map survive; the next START renders as after a reset. The brick map is
 //   built from the volume writes (vol_wr_*) as they arrive; CTRL.SCAN alone rebuilds it by
 //   reading the volume (BUSY, no DONE), for a memory written without showing the core. Memory clients by priority: shade, raycaster, slice.
 //   HasShade / HasSlice = 0 leave tvr_shade (base-plane pixels go straight to the warp) or
@@ -94,7 +104,9 @@ module tvr_top #(
   // ---------------------------------------------------------------- registers
   tvr_pkg::cfg_t    cfg;
   tvr_pkg::lut_wr_t lut_wr;
-  logic       csr_start, csr_scan, bricks_valid;
+  logic       csr_start, csr_scan, csr_abort, bricks_valid;
+  logic [23:0] watchdog;
+  logic [3:0] faults;  // pulses: response FIFO full, response without id, bundle count, watchdog
   logic [7:0] cfg_err;
   logic       busy, frame, frame_end, scan_done, bricks_built;
   logic [7:0] frame_err;
@@ -127,6 +139,9 @@ module tvr_top #(
     .start_o         (csr_start),
     .scan_o          (csr_scan),
     .cfg_err_o       (cfg_err),
+    .abort_o         (csr_abort),
+    .watchdog_o      (watchdog),
+    .fault_i         (faults),
     .bricks_valid_o  (bricks_valid),
     .busy_i          (busy),
     .frame_i         (frame),
@@ -153,7 +168,9 @@ module tvr_top #(
     StScanOnly = 3'd2,  // CTRL.SCAN
     StScan     = 3'd3,  // brick scan before a leaping render
     StRender   = 3'd4,
-    StSlice    = 3'd5
+    StSlice    = 3'd5,
+    StAbort    = 3'd6,  // abort: no new requests, the stalled one accepted
+    StDrain    = 3'd7   // abort: datapath in reset, reads in flight return
   } state_e;
 
   state_e     state_q, state_d;
@@ -161,6 +178,10 @@ module tvr_top #(
   logic       rc_scan_q, rc_scan_d, render_start_q, render_start_d, slice_start_q, slice_start_d;
   logic       rc_done_seen_q, out_done_seen_q;
   logic       rc_done, warp_done, slice_done, out_idle;
+  logic       arb_holding, arb_idle, wd_trip, forget_d, forget_q, dp_reset_q;
+  logic       running;  // a frame or scan that an abort can end
+  assign running = state_q == StScanOnly || state_q == StScan || state_q == StRender ||
+                   state_q == StSlice;
 
   always_comb begin
     state_d        = state_q;
@@ -169,6 +190,7 @@ module tvr_top #(
     render_start_d = 1'b0;
     slice_start_d  = 1'b0;
     frame_end      = 1'b0;
+    forget_d       = 1'b0;
     unique case (state_q)
       StIdle: begin
         if (csr_start) begin
@@ -220,8 +242,31 @@ module tvr_top #(
           state_d   = StIdle;
         end
       end
+      StAbort: begin
+        if (!arb_holding) begin
+          state_d = StDrain;
+        end else if (wd_trip) begin
+          forget_d = 1'b1;
+          state_d  = StDrain;
+        end
+      end
+      StDrain: begin
+        if (arb_idle) begin
+          frame_end = 1'b1;
+          state_d   = StIdle;
+        end else if (wd_trip) begin
+          forget_d = 1'b1;
+        end
+      end
       default: state_d = StIdle;
     endcase
+    if (running && (csr_abort || wd_trip)) begin
+      err_d          = wd_trip ? tvr_pkg::ErrWatchdog : tvr_pkg::ErrAbort;
+      state_d        = StAbort;
+      frame_end      = 1'b0;
+      render_start_d = 1'b0;
+      slice_start_d  = 1'b0;
+    end
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -233,8 +278,12 @@ module tvr_top #(
       slice_start_q   <= 1'b0;
       rc_done_seen_q  <= 1'b0;
       out_done_seen_q <= 1'b0;
+      forget_q        <= 1'b0;
+      dp_reset_q      <= 1'b0;
     end else begin
       state_q        <= state_d;
+      forget_q       <= forget_d;
+      dp_reset_q     <= state_d == StDrain;
       err_q          <= err_d;
       rc_scan_q      <= rc_scan_d;
       render_start_q <= render_start_d;
@@ -253,7 +302,30 @@ module tvr_top #(
   assign frame     = state_q != StIdle && state_q != StScanOnly;
   assign frame_err = err_q;
 
+  // The datapath's reset (the core's, or an abort's StDrain) and the arbiter's (the core's, or
+  // a drain given up on); both from flip-flops, so they never glitch.
+  logic dp_rst_n, arb_rst_n;
+  assign dp_rst_n  = rst_ni && !dp_reset_q;
+  assign arb_rst_n = rst_ni && !forget_q;
+
+  // ---------------------------------------------------------------- watchdog
+  // Cycles in which requests are in flight (or stalled) and the memory neither accepts nor
+  // answers any; in StAbort / StDrain with WATCHDOG 0 the limit is 2^24 - 1.
+  logic [23:0] wd_q, wd_limit;
+  logic        mem_progress;
+  assign mem_progress = |(mem_req_valid_o & mem_req_ready_i) || |mem_rsp_valid_i;
+  assign wd_limit     = (watchdog == 24'd0 && !running) ? 24'hFF_FFFF : watchdog;
+  assign wd_trip      = busy && !arb_idle && !mem_progress && wd_limit != 24'd0 &&
+                        wd_q == wd_limit - 24'd1;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) wd_q <= '0;
+    else if (!busy || arb_idle || mem_progress || wd_trip) wd_q <= '0;
+    else wd_q <= wd_q + 24'd1;
+  end
+
   // ---------------------------------------------------------------- memory clients
+  logic fault_rsp_ray, fault_rsp_shade, fault_rsp_slice, fault_id, fault_bundle;
+  assign faults = {wd_trip, fault_bundle, fault_id, fault_rsp_ray || fault_rsp_shade || fault_rsp_slice};
   logic [Clients*Lanes-1:0]          cl_req_valid, cl_req_ready, cl_rsp_valid;
   logic [Clients*Lanes*MemAddrW-1:0] cl_req_addr;
   logic [Lanes*8-1:0]                cl_rsp_data;
@@ -265,7 +337,7 @@ module tvr_top #(
     .Depth  (ArbDepth)
   ) u_mem_arbiter (
     .clk_i,
-    .rst_ni,
+    .rst_ni         (arb_rst_n),
     .cl_req_valid_i (cl_req_valid),
     .cl_req_ready_o (cl_req_ready),
     .cl_req_addr_i  (cl_req_addr),
@@ -275,7 +347,11 @@ module tvr_top #(
     .mem_req_ready_i,
     .mem_req_addr_o,
     .mem_rsp_valid_i,
-    .mem_rsp_data_i
+    .mem_rsp_data_i,
+    .drain_i        (state_q == StAbort || state_q == StDrain),
+    .holding_o      (arb_holding),
+    .idle_o         (arb_idle),
+    .fault_id_o     (fault_id)
   );
 
   // ---------------------------------------------------------------- ray caster
@@ -293,7 +369,7 @@ module tvr_top #(
     .HasComposite  (HasComposite)
   ) u_raycaster (
     .clk_i,
-    .rst_ni,
+    .rst_ni          (dp_rst_n),
     .cfg_i           (cfg),
     .lut_wr_i        (lut_wr),
     .scan_i          (rc_scan_q),
@@ -319,7 +395,9 @@ module tvr_top #(
     .evt_early_term_o(evt_early_term),
     .evt_bundle_o    (evt_bundle),
     .evt_stall_req_o (evt_stall_req),
-    .evt_stall_rsp_o (evt_stall_rsp)
+    .evt_stall_rsp_o (evt_stall_rsp),
+    .fault_rsp_o     (fault_rsp_ray),
+    .fault_bundle_o  (fault_bundle)
   );
 
   // ---------------------------------------------------------------- shading
@@ -334,7 +412,7 @@ module tvr_top #(
       .MaxOutstanding(MaxOutstanding)
     ) u_shade (
       .clk_i,
-      .rst_ni,
+      .rst_ni        (dp_rst_n),
       .cfg_i         (cfg),
       .lut_wr_i      (lut_wr),
       .start_i       (render_start_q),
@@ -348,12 +426,14 @@ module tvr_top #(
       .mc_req_ready_i(cl_req_ready[ClShade*Lanes +: Lanes]),
       .mc_req_addr_o (cl_req_addr[ClShade*Lanes*MemAddrW +: Lanes*MemAddrW]),
       .mc_rsp_valid_i(cl_rsp_valid[ClShade*Lanes +: Lanes]),
-      .mc_rsp_data_i (cl_rsp_data)
+      .mc_rsp_data_i (cl_rsp_data),
+      .fault_rsp_o   (fault_rsp_shade)
     );
   end else begin : g_no_shade
     assign sh_valid = bp_valid;
     assign sh_pixel = bp_pixel;
     assign bp_ready = sh_ready;
+    assign fault_rsp_shade = 1'b0;
     assign cl_req_valid[ClShade*Lanes +: Lanes]                   = '0;
     assign cl_req_addr[ClShade*Lanes*MemAddrW +: Lanes*MemAddrW] = '0;
     logic unused_shade;
@@ -370,7 +450,7 @@ module tvr_top #(
     .HasBilinear(HasBilinear)
   ) u_warp (
     .clk_i,
-    .rst_ni,
+    .rst_ni          (dp_rst_n),
     .cfg_i     (cfg),
     .start_i   (render_start_q),
     .in_valid_i(sh_valid),
@@ -395,7 +475,7 @@ module tvr_top #(
       .MaxOutstanding(MaxOutstanding)
     ) u_slice (
       .clk_i,
-      .rst_ni,
+      .rst_ni        (dp_rst_n),
       .cfg_i         (cfg),
       .start_i       (slice_start_q),
       .mc_req_valid_o(cl_req_valid[ClSlice*Lanes +: Lanes]),
@@ -408,7 +488,8 @@ module tvr_top #(
       .px_data_o     (sl_data),
       .px_sof_o      (sl_sof),
       .px_eol_o      (sl_eol),
-      .done_o        (slice_done)
+      .done_o        (slice_done),
+      .fault_rsp_o   (fault_rsp_slice)
     );
   end else begin : g_no_slice
     assign sl_valid   = 1'b0;
@@ -416,6 +497,7 @@ module tvr_top #(
     assign sl_sof     = 1'b0;
     assign sl_eol     = 1'b0;
     assign slice_done = 1'b0;
+    assign fault_rsp_slice = 1'b0;
     assign cl_req_valid[ClSlice*Lanes +: Lanes]                   = '0;
     assign cl_req_addr[ClSlice*Lanes*MemAddrW +: Lanes*MemAddrW] = '0;
     logic unused_slice;
@@ -440,7 +522,7 @@ module tvr_top #(
       .Width(50)
     ) u_out_skid (
       .clk_i,
-      .rst_ni,
+      .rst_ni        (dp_rst_n),
       .in_valid_i (out_in_valid),
       .in_ready_o (out_in_ready),
       .in_data_i  (out_in_data),

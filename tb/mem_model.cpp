@@ -22,7 +22,7 @@ void MemModel::begin_cycle(uint64_t cycle) {
 
 uint32_t MemModel::ready(uint32_t valid_mask) {
   const uint32_t all = banks() >= 32 ? ~0u : ((1u << banks()) - 1);
-  uint32_t r = all & ~stalled_;
+  uint32_t r = hung_ ? 0 : all & ~stalled_;
   if (opt_.bandwidth > 0) {
     // Grant the requesting banks in round-robin order while credit lasts.
     double credit = credit_;
@@ -68,7 +68,19 @@ void MemModel::edge(uint32_t fire_mask, const std::vector<uint32_t>& addr, uint3
   }
 }
 
+void MemModel::drop_in_flight() {
+  for (auto& q : queues_) q.clear();
+  std::fill(last_due_.begin(), last_due_.end(), 0);
+}
+
+size_t MemModel::in_flight() const {
+  size_t n = 0;
+  for (const auto& q : queues_) n += q.size();
+  return n;
+}
+
 uint32_t MemModel::rsp_valid() const {
+  if (hung_) return 0;
   uint32_t v = 0;
   for (int p = 0; p < banks(); ++p)
     if (!queues_[p].empty() && queues_[p].front().due <= cycle_) v |= 1u << p;

@@ -31,6 +31,12 @@ class MemModel {
   // New contents (a volume reloaded between frames; nothing may be in flight).
   void replace(std::vector<std::vector<uint8_t>> banks) { banks_ = std::move(banks); }
   const std::vector<std::vector<uint8_t>>& contents() const { return banks_; }
+  // A memory that stops answering: no request accepted, no response, until hang(false).
+  void hang(bool on) { hung_ = on; }
+  bool hung() const { return hung_; }
+  // Forget the requests in flight (the memory, or the whole system, was reset).
+  void drop_in_flight();
+  size_t in_flight() const;
   // Start of a cycle: draws this cycle's stalls.
   void begin_cycle(uint64_t cycle);
   // Ready per bank (bit p) for this cycle, given the banks that request.
@@ -58,6 +64,7 @@ class MemModel {
   std::vector<std::deque<Pending>> queues_;
   std::vector<uint64_t> last_due_;
   uint32_t stalled_ = 0;
+  bool hung_ = false;
   uint64_t cycle_ = 0;
   double credit_ = 0;
   int rr_ = 0;

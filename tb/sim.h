@@ -15,6 +15,25 @@
 
 namespace tvr_tb {
 
+// A fault injected into a frame that runs before the measured one (tests/rtl/test_faults.cpp):
+//   Abort     CTRL.ABORT written `at` cycles after START
+//   MemHang   the memory stops answering at `at` and forgets what it was asked (the watchdog
+//             must end the frame); it answers again, reset, once DONE is seen
+//   MemPause  the memory stops answering at `at` for 2 x WATCHDOG cycles, then answers all it
+//             was asked (the watchdog ends the frame, the abort drains the answers)
+//   Reset     rst_ni at `at` (the memory drops what is in flight), then the core programmed again
+struct SimFault {
+  enum class Kind { Abort, MemHang, MemPause, Reset } kind = Kind::Abort;
+  uint64_t at = 0;
+};
+struct SimFaultOutcome {
+  bool before_end = true;   // the fault came while the frame ran (else it had ended by itself)
+  uint32_t status = 0;      // STATUS once DONE (Reset: after the reset)
+  uint64_t to_done = 0;     // cycles from the fault to DONE
+  uint64_t to_quiet = 0;    // cycles from the fault to the last pixel on the stream
+  uint64_t pixels = 0;      // pixels of the cut frame
+};
+
 struct SimOptions {
   MemOptions mem;
   double out_stall = 0.0;       // px_tready low with this probability per cycle
@@ -34,6 +53,9 @@ struct SimOptions {
   std::vector<tvr::Volume> reloads;
   std::vector<tvr::RegWrite> extra_writes;  // after the configuration, before START
   std::vector<uint32_t> read_back;          // registers read after the writes, before START
+  std::vector<SimFault> faults;             // each in a frame of its own, before the measured frame
+  uint32_t watchdog = 0;                    // WATCHDOG, written with the configuration
+  bool clear_faults = false;                // CTRL.CLEAR after the fault frames
   bool progress = false;        // a progress line on stderr while the frame runs (for a terminal)
 };
 
@@ -56,6 +78,7 @@ struct SimResult {
   size_t mem_max_in_flight = 0;
   std::vector<uint32_t> read_back;      // values of SimOptions::read_back
   std::vector<bool> read_back_slverr;   // ... and whether the read answered SLVERR
+  std::vector<SimFaultOutcome> fault_outcomes;  // one per SimOptions::faults
   std::string failure;          // hang, protocol or memory error; empty when the run was clean
 };
 

@@ -25,6 +25,10 @@ void add_sim_flags(tvr::CliParser& parser, SimOptions& sim) {
                     [&](const std::string& v) { sim.trace_cycles = uint64_t(tvr::parse_int("--trace-cycles", v, 1, 2147483647)); });
   parser.add_option("--cycle-limit", "N", "cycles after START before a hang is declared (default: from the frame size)",
                     [&](const std::string& v) { sim.cycle_limit = uint64_t(tvr::parse_int("--cycle-limit", v, 1, 2147483647)); });
+  parser.add_option("--abort-at", "N", "first a frame cut by CTRL.ABORT N cycles after its START (repeatable)",
+                    [&](const std::string& v) {
+                      sim.faults.push_back({SimFault::Kind::Abort, uint64_t(tvr::parse_int("--abort-at", v, 1, 2147483647))});
+                    });
   parser.add_switch("--host-scan", "CTRL.SCAN before START (default: the volume written through vol_wr_*, the "
                     "core builds its brick map from the writes)", [&] { sim.volume_writes = false; });
   parser.add_switch("--core-scan", "neither: the core scans the bricks itself after START",

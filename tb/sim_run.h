@@ -47,9 +47,7 @@ class SimRun {
     t.px_tready_i = 0;
     h_.reset();
     try {
-      check_id();
-      for (const auto& w : tvr::register_writes(cfg_)) axil_write(w.addr, w.data);
-      for (const auto& w : opt_.extra_writes) axil_write(w.addr, w.data, /*allow_error=*/true);
+      program();
       for (uint32_t a : opt_.read_back) {
         bool slverr = false;
         r.read_back.push_back(axil_read(a, &slverr));
@@ -59,8 +57,21 @@ class SimRun {
       // leaping, else by CTRL.SCAN (which a core without leaping refuses with error 8).
       const bool wants_map = cfg_.op == tvr::Op::Render && cfg_.leap;
       const bool leaping = wants_map && (features_ & tvr::reg::kFeatureLeap);
-      if (leaping && opt_.volume_writes && cfg_.validate().empty()) write_volume();
-      else if (wants_map && opt_.scan_first) scan();
+      auto load_map = [&] {
+        if (leaping && opt_.volume_writes && cfg_.validate().empty()) write_volume();
+        else if (wants_map && opt_.scan_first) scan();
+      };
+      load_map();
+      for (const SimFault& f : opt_.faults) {
+        if (!failure_.empty()) break;
+        r.fault_outcomes.push_back(fault_frame(f));
+        if (f.kind == SimFault::Kind::Reset) {
+          program();
+          load_map();
+        }
+      }
+      if (opt_.clear_faults) axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlClear);
+      pixels_.clear();
       frame(r);
       for (const tvr::Volume& v : opt_.reloads) {
         if (!failure_.empty()) break;
@@ -94,6 +105,73 @@ class SimRun {
   }
 
  private:
+  // ID, PARAMS, FEATURES, the configuration and LUTs, the extra writes, WATCHDOG.
+  void program() {
+    check_id();
+    for (const auto& w : tvr::register_writes(cfg_)) axil_write(w.addr, w.data);
+    for (const auto& w : opt_.extra_writes) axil_write(w.addr, w.data, /*allow_error=*/true);
+    if (opt_.watchdog) axil_write(tvr::reg::kWatchdog, opt_.watchdog);
+  }
+
+  // A frame cut by a fault (SimFault); its pixels are dropped.
+  SimFaultOutcome fault_frame(const SimFault& f) {
+    using K = SimFault::Kind;
+    auto& t = h_.top();
+    SimFaultOutcome o;
+    pixels_.clear();
+    axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlStart);
+    const uint64_t t0 = h_.cycle();
+    while (h_.cycle() - t0 < f.at && !t.irq_o) cycle();
+    if (t.irq_o) {
+      o.before_end = false;
+      for (int i = 0; i < 4; ++i) cycle();
+      o.status = axil_read(tvr::reg::kStatus);
+      o.pixels = pixels_.size();
+      pixels_.clear();
+      return o;
+    }
+    const uint64_t tf = h_.cycle();
+    cut_ = true;
+    if (f.kind == K::Reset) {
+      mem_.drop_in_flight();
+      h_.reset();
+      mem_wait_ = 0;
+      px_wait_ = false;
+      cut_ = false;
+      o.pixels = pixels_.size();
+      pixels_.clear();
+      o.status = axil_read(tvr::reg::kStatus);
+      return o;
+    }
+    if (f.kind == K::Abort) axil_write(tvr::reg::kCtrl, tvr::reg::kCtrlAbort);
+    else mem_.hang(true);
+    size_t seen = pixels_.size();
+    uint64_t quiet = h_.cycle();
+    while (!t.irq_o) {
+      if (h_.cycle() - tf > limit_) {
+        fail("hang: no DONE after the fault within " + std::to_string(limit_) + " cycles");
+        break;
+      }
+      if (f.kind == K::MemPause && mem_.hung() && h_.cycle() - tf >= 2 * uint64_t(opt_.watchdog)) mem_.hang(false);
+      cycle();
+      if (pixels_.size() != seen) seen = pixels_.size(), quiet = h_.cycle();
+    }
+    o.to_done = h_.cycle() - tf;
+    o.to_quiet = quiet - tf;
+    if (f.kind == K::MemHang) {
+      mem_.hang(false);
+      mem_.drop_in_flight();
+    }
+    for (int i = 0; i < 4; ++i) cycle();
+    if (pixels_.size() != seen) fail("pixel stream: a pixel after the cut frame's DONE");
+    o.status = axil_read(tvr::reg::kStatus);
+    o.pixels = pixels_.size();
+    cut_ = false;
+    px_wait_ = false;
+    pixels_.clear();
+    return o;
+  }
+
   // START, the pixel stream until DONE, STATUS and the counters.
   void frame(SimResult& r) {
     auto& t = h_.top();
@@ -163,7 +241,8 @@ class SimRun {
     const uint32_t fire = valid & uint32_t(t.mem_req_ready_i);
     for (int p = 0; p < Lanes; ++p) addr_[p] = uint32_t(get_bits(t.mem_req_addr_o, p * MemAddrW, MemAddrW));
     for (int p = 0; p < Lanes; ++p) {
-      if ((mem_wait_ >> p & 1u) && (!(valid >> p & 1u) || addr_[p] != wait_addr_[p]))
+      // (a hung memory sees nothing: the core may give up the request it stalls)
+      if (!mem_.hung() && (mem_wait_ >> p & 1u) && (!(valid >> p & 1u) || addr_[p] != wait_addr_[p]))
         fail("memory port: bank " + std::to_string(p) + " request changed before it was accepted");
       wait_addr_[p] = addr_[p];
     }
@@ -171,7 +250,8 @@ class SimRun {
 
     // pixel stream
     const uint64_t px = uint64_t(t.px_tdata_o) | (uint64_t(t.px_tuser_o) << 48) | (uint64_t(t.px_tlast_o) << 49);
-    if (px_wait_ && (!t.px_tvalid_o || px != px_wait_data_)) fail("pixel stream: beat changed before it was accepted");
+    // (a cut frame's stream may stop mid-beat, as at a reset)
+    if (!cut_ && px_wait_ && (!t.px_tvalid_o || px != px_wait_data_)) fail("pixel stream: beat changed before it was accepted");
     px_wait_ = t.px_tvalid_o && !t.px_tready_i;
     px_wait_data_ = px;
     if (t.px_tvalid_o && t.px_tready_i) take_pixel(t.px_tdata_o, t.px_tuser_o, t.px_tlast_o);
@@ -291,6 +371,7 @@ class SimRun {
   std::vector<uint32_t> addr_ = std::vector<uint32_t>(Lanes, 0), wait_addr_ = std::vector<uint32_t>(Lanes, 0);
   uint32_t mem_wait_ = 0;
   bool px_wait_ = false;
+  bool cut_ = false;  // a fault cuts the frame
   uint64_t px_wait_data_ = 0;
   std::vector<uint64_t> pixels_;
   bool aw_fire_ = false, w_fire_ = false, b_fire_ = false, ar_fire_ = false, r_fire_ = false;

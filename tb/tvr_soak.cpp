@@ -2,7 +2,8 @@
 //   tvr-soak [--frames N] [--seed S] [--lanes 1,4] [--phantoms-only] [--stop-on-failure]
 // Frame i draws its whole command line (source and size, view and roll, window, viewport,
 // mode, threshold, TF, shading, normals, smoothing, light, warp, template, leaping, slices,
-// P, memory latency, jitter, stalls, bandwidth, output stalls) from the seed S + i, parses
+// P, memory latency, jitter, stalls, bandwidth, output stalls, a frame cut by CTRL.ABORT
+// before it) from the seed S + i, parses
 // it with the same parser as tvr-sim (tvr::CliParser + tvr_tb::add_sim_flags), renders it on
 // the RTL (tvr_tb::sim_frame) and on the reference (tvr::render_frame) and compares. A
 // failing frame prints the tvr-sim command that replays it, and `tvr-soak --seed S+i
@@ -192,6 +193,7 @@ std::vector<std::string> draw_frame(uint64_t seed, const SoakOptions& so, uint32
   if (d.chance(0.2)) a.insert(a.end(), {"--mem-bandwidth", fmt(d.real(0.3, double(lanes)), 2)});
   if (d.chance(0.4)) a.insert(a.end(), {"--out-stall", fmt(d.real(0.05, 0.8), 2)});
   if (!slice && d.chance(0.2)) a.push_back("--core-scan");
+  if (d.chance(0.25)) a.insert(a.end(), {"--abort-at", std::to_string(d.range(1, 4000))});  // before the frame
   a.insert(a.end(), {"--seed", std::to_string(d.range(1, 1000000))});
   a.insert(a.end(), {"--threads", "1"});
   return a;
@@ -243,6 +245,12 @@ Outcome run_frame(const std::vector<std::string>& args, std::map<std::string, st
   out.cycles = r.counters.cycles;
   out.counters = r.counters;
   if (!r.failure.empty()) return out.what = r.failure, out;
+  for (const tvr_tb::SimFaultOutcome& f : r.fault_outcomes) {
+    const uint32_t want = tvr::reg::kStatusDone | tvr::reg::kStatusError;
+    if (f.before_end && ((f.status & (want | tvr::reg::kStatusBusy)) != want ||
+                         tvr::reg::status_error_code(f.status) != tvr::reg::kErrAbort))
+      return out.what = "the aborted frame ended with STATUS " + std::to_string(f.status) + ", not DONE + error 9", out;
+  }
   if (r.status & tvr::reg::kStatusError) return out.what = "the core ended the frame with error code " + std::to_string(r.error_code), out;
   const tvr::FrameResult ref = tvr::render_frame(cfg, *vol, 1);
   if (r.image.w != ref.image.w || r.image.h != ref.image.h)

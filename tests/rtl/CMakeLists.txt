@@ -30,7 +30,8 @@ if(NOT _sim)
 endif()
 
 add_executable(tvr_top_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_regmap.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_top.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_regmap.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_top.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.cpp)
 target_link_libraries(tvr_top_tests PRIVATE tvr_sim Catch2::Catch2 tvr_warnings)
 target_compile_definitions(tvr_top_tests PRIVATE TVR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # [slow] cases get the ctest label "slow" only (make test-fast leaves them out); the rest

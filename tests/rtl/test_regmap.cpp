@@ -59,7 +59,7 @@ TEST_CASE("regmap: addresses and codes equal tvr_pkg.sv", "[rtl]") {
       {"RegSliceOx", r::kSliceOx}, {"RegSliceOy", r::kSliceOy}, {"RegSliceOz", r::kSliceOz},
       {"RegSliceSx", r::kSliceSx}, {"RegSliceSy", r::kSliceSy}, {"RegSliceSz", r::kSliceSz},
       {"RegSliceTx", r::kSliceTx}, {"RegSliceTy", r::kSliceTy}, {"RegSliceTz", r::kSliceTz},
-      {"RegFeatures", r::kFeatures},
+      {"RegFeatures", r::kFeatures}, {"RegWatchdog", r::kWatchdog},
       {"RegLutAddr", r::kLutAddr}, {"RegLutData", r::kLutData}, {"RegCntCycles", r::kCntCycles},
       {"RegCntSamples", r::kCntSamples}, {"RegCntLeaps", r::kCntLeaps}, {"RegCntLeapSteps", r::kCntLeapSteps},
       {"RegCntEarlyTerm", r::kCntEarlyTerm}, {"RegCntBundles", r::kCntBundles},
@@ -67,8 +67,17 @@ TEST_CASE("regmap: addresses and codes equal tvr_pkg.sv", "[rtl]") {
       {"RegCntStallOut", r::kCntStallOut}, {"RegCntPixels", r::kCntPixels}, {"IdValue", r::kIdValue},
       {"ErrNone", r::kErrNone}, {"ErrVolume", r::kErrVolume}, {"ErrLine", r::kErrLine},
       {"ErrBasePlane", r::kErrBasePlane}, {"ErrViewport", r::kErrViewport}, {"ErrMode", r::kErrMode},
-      {"ErrAxes", r::kErrAxes}, {"ErrParam", r::kErrParam}, {"ErrFeature", r::kErrFeature}, {"LutTf", r::kLutTf}, {"LutSpec", r::kLutSpec},
-      {"LutRsqrt", r::kLutRsqrt}};
+      {"ErrAxes", r::kErrAxes}, {"ErrParam", r::kErrParam}, {"ErrFeature", r::kErrFeature},
+      {"ErrAbort", r::kErrAbort}, {"ErrWatchdog", r::kErrWatchdog}, {"LutTf", r::kLutTf}, {"LutSpec", r::kLutSpec},
+      {"LutRsqrt", r::kLutRsqrt},
+      // CTRL and STATUS bit positions
+      {"CtrlStart", __builtin_ctz(r::kCtrlStart)}, {"CtrlScan", __builtin_ctz(r::kCtrlScan)},
+      {"CtrlAbort", __builtin_ctz(r::kCtrlAbort)}, {"CtrlClear", __builtin_ctz(r::kCtrlClear)},
+      {"StatusBusy", __builtin_ctz(r::kStatusBusy)}, {"StatusDone", __builtin_ctz(r::kStatusDone)},
+      {"StatusError", __builtin_ctz(r::kStatusError)}, {"StatusBricksValid", __builtin_ctz(r::kStatusBricksValid)},
+      {"StatusFaultRsp", __builtin_ctz(r::kStatusFaultRsp)}, {"StatusFaultId", __builtin_ctz(r::kStatusFaultId)},
+      {"StatusFaultBundle", __builtin_ctz(r::kStatusFaultBundle)},
+      {"StatusFaultWatchdog", __builtin_ctz(r::kStatusFaultWatchdog)}};
   const auto pkg = pkg_localparams();
   for (const auto& [name, value] : want) {
     INFO(name);

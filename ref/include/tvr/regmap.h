@@ -24,17 +24,22 @@ constexpr uint32_t kWarpT0 = 0x090, kWarpT1 = 0x094, kOutSize = 0x098;
 constexpr uint32_t kSliceOx = 0x0A0, kSliceOy = 0x0A4, kSliceOz = 0x0A8;
 constexpr uint32_t kSliceSx = 0x0AC, kSliceSy = 0x0B0, kSliceSz = 0x0B4;
 constexpr uint32_t kSliceTx = 0x0B8, kSliceTy = 0x0BC, kSliceTz = 0x0C0, kFeatures = 0x0C4;
+constexpr uint32_t kWatchdog = 0x0C8;  // 23:0 cycles without a memory answer that end a frame, 0: off
 constexpr uint32_t kLutAddr = 0x0D0, kLutData = 0x0D4;
 constexpr uint32_t kCntCycles = 0x100, kCntSamples = 0x104, kCntLeaps = 0x108, kCntLeapSteps = 0x10C;
 constexpr uint32_t kCntEarlyTerm = 0x110, kCntBundles = 0x114, kCntStallReq = 0x118;
 constexpr uint32_t kCntStallRsp = 0x11C, kCntStallOut = 0x120, kCntPixels = 0x124;
 
 constexpr uint32_t kIdValue = 0x54565201;
-// CTRL bits
-constexpr uint32_t kCtrlStart = 1u << 0, kCtrlScan = 1u << 1;
-// STATUS bits; the error code is STATUS[15:8]
+// CTRL bits (ABORT ends a running frame or scan, CLEAR clears the sticky faults)
+constexpr uint32_t kCtrlStart = 1u << 0, kCtrlScan = 1u << 1, kCtrlAbort = 1u << 2, kCtrlClear = 1u << 3;
+// STATUS bits; the error code is STATUS[15:8]. The faults are sticky (reset, CTRL.CLEAR):
+// a memory response found a full response FIFO, a response came with no request in flight,
+// traverser and compositor counted different bundles, the watchdog ended a frame.
 constexpr uint32_t kStatusBusy = 1u << 0, kStatusDone = 1u << 1, kStatusError = 1u << 2;
 constexpr uint32_t kStatusBricksValid = 1u << 3;
+constexpr uint32_t kStatusFaultRsp = 1u << 4, kStatusFaultId = 1u << 5, kStatusFaultBundle = 1u << 6;
+constexpr uint32_t kStatusFaultWatchdog = 1u << 7;
 inline uint32_t status_error_code(uint32_t status) { return (status >> 8) & 0xFF; }
 // LUT_ADDR[17:16]
 constexpr uint32_t kLutTf = 0, kLutSpec = 1, kLutRsqrt = 2;
@@ -42,6 +47,7 @@ constexpr uint32_t kLutTf = 0, kLutSpec = 1, kLutRsqrt = 2;
 // STATUS error codes (tvr_pkg Err*).
 constexpr uint32_t kErrNone = 0, kErrVolume = 1, kErrLine = 2, kErrBasePlane = 3, kErrViewport = 4;
 constexpr uint32_t kErrMode = 5, kErrAxes = 6, kErrParam = 7, kErrFeature = 8;
+constexpr uint32_t kErrAbort = 9, kErrWatchdog = 10;  // CTRL.ABORT, the watchdog
 // FEATURES bits: the parts of the core the build has (tvr_top HasShade, HasSlice, HasLeap,
 // HasBilinear, HasEventCounters, HasComposite).
 constexpr uint32_t kFeatureShade = 1u << 0, kFeatureSlice = 1u << 1;

@@ -157,7 +157,7 @@ std::string register_name(uint32_t addr) {
       {reg::kOutSize, "OUT_SIZE"}, {reg::kSliceOx, "SLICE_OX"}, {reg::kSliceOy, "SLICE_OY"},
       {reg::kSliceOz, "SLICE_OZ"}, {reg::kSliceSx, "SLICE_SX"}, {reg::kSliceSy, "SLICE_SY"},
       {reg::kSliceSz, "SLICE_SZ"}, {reg::kSliceTx, "SLICE_TX"}, {reg::kSliceTy, "SLICE_TY"},
-      {reg::kSliceTz, "SLICE_TZ"}, {reg::kFeatures, "FEATURES"}, {reg::kLutAddr, "LUT_ADDR"}, {reg::kLutData, "LUT_DATA"},
+      {reg::kSliceTz, "SLICE_TZ"}, {reg::kFeatures, "FEATURES"}, {reg::kWatchdog, "WATCHDOG"}, {reg::kLutAddr, "LUT_ADDR"}, {reg::kLutData, "LUT_DATA"},
       {reg::kCntCycles, "CNT_CYCLES"}, {reg::kCntSamples, "CNT_SAMPLES"}, {reg::kCntLeaps, "CNT_LEAPS"},
       {reg::kCntLeapSteps, "CNT_LEAP_STEPS"}, {reg::kCntEarlyTerm, "CNT_EARLY_TERM"},
       {reg::kCntBundles, "CNT_BUNDLES"}, {reg::kCntStallReq, "CNT_STALL_REQ"},
