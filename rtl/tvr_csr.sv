@@ -731,6 +731,30 @@ module tvr_csr #(
     end
   end
 
+  // ---------------------------------------------------------------- properties
+  // Responses hold while stalled; no LUT write while BUSY; an aligned address answers OKAY
+  // exactly when the register map (rtl/README.md, written out again below) has it, a write
+  // also only when not BUSY or to CTRL. formal/csr.sby proves them and, from the ports, one
+  // response per request and a configuration that stays while BUSY.
+`ifdef TVR_CHECKS
+  function automatic logic map_readable(input logic [11:0] a);
+    map_readable = a <= 12'h098 || (a >= 12'h0A0 && a <= 12'h0C8) || a == 12'h0D0 ||
+                   (a >= 12'h100 && a <= 12'h124);
+  endfunction
+  function automatic logic map_writable(input logic [11:0] a);
+    map_writable = a == 12'h000 || (a >= 12'h010 && a <= 12'h098) ||
+                   (a >= 12'h0A0 && a <= 12'h0C0) || a == 12'h0C8 || a == 12'h0D0 || a == 12'h0D4;
+  endfunction
+  logic [1:0] fv_bresp_want, fv_rresp_want;
+  assign fv_bresp_want = (map_writable(awaddr_q) && (!busy_i || awaddr_q == 12'h000)) ? 2'b00 : 2'b10;
+  assign fv_rresp_want = map_readable(s_axil_araddr) ? 2'b00 : 2'b10;
+`endif
+  `TVR_ASSERT_HOLD(BHold, s_axil_bvalid, s_axil_bready, s_axil_bresp)
+  `TVR_ASSERT_HOLD(RHold, s_axil_rvalid, s_axil_rready, {s_axil_rdata, s_axil_rresp})
+  `TVR_ASSERT_NEXT(NoLutWriteWhileBusy, busy_i, !lut_wr_o.we)
+  `TVR_ASSERT_NEXT(WriteRespMap, wr_fire && awaddr_q[1:0] == 2'd0, s_axil_bresp == $past(fv_bresp_want))
+  `TVR_ASSERT_NEXT(ReadRespMap, rd_fire && s_axil_araddr[1:0] == 2'd0, s_axil_rresp == $past(fv_rresp_want))
+
   // Events that no built counter counts.
   if (!HasLeap || !HasEventCounters) begin : g_no_leap_events
     logic unused_leap_events;
