@@ -6,8 +6,8 @@
 //     render, leap, no bricks  -> tvr_raycaster brick scan first, then the render below
 //     render                   -> tvr_raycaster -> tvr_shade -> tvr_warp -> pixel stream
 //   DONE when the last pixel of the frame has been accepted on the stream.
-//   Abort: CTRL.ABORT, or the watchdog (WATCHDOG cycles in which requests are in flight and the
-//   memory neither accepts nor answers one), ends a frame or scan from any state:
+//   Abort: CTRL.ABORT, or the watchdog (WATCHDOG cycles without an answer from the memory while
+//   reads are in flight or stalled), ends a frame or scan from any state:
 //     StAbort  no new memory requests; a request the memory is stalling waits to be accepted
 //     StDrain  the datapath (every stage, the stream's skid) held in reset while the reads in
 //              flight come back and are dropped; then DONE + ERROR (9 abort, 10 watchdog)
@@ -309,11 +309,12 @@ module tvr_top #(
   assign arb_rst_n = rst_ni && !forget_q;
 
   // ---------------------------------------------------------------- watchdog
-  // Cycles in which requests are in flight (or stalled) and the memory neither accepts nor
-  // answers any; in StAbort / StDrain with WATCHDOG 0 the limit is 2^24 - 1.
+  // Cycles without an answer while reads are in flight or stalled (a memory that takes
+  // requests but answers none counts too); in StAbort / StDrain with WATCHDOG 0 the limit is
+  // 2^24 - 1.
   logic [23:0] wd_q, wd_limit;
   logic        mem_progress;
-  assign mem_progress = |(mem_req_valid_o & mem_req_ready_i) || |mem_rsp_valid_i;
+  assign mem_progress = |mem_rsp_valid_i;
   assign wd_limit     = (watchdog == 24'd0 && !running) ? 24'hFF_FFFF : watchdog;
   assign wd_trip      = busy && !arb_idle && !mem_progress && wd_limit != 24'd0 &&
                         wd_q == wd_limit - 24'd1;

@@ -19,8 +19,8 @@ namespace tvr_tb {
 //   Abort     CTRL.ABORT written `at` cycles after START
 //   MemHang   the memory stops answering at `at` and forgets what it was asked (the watchdog
 //             must end the frame); it answers again, reset, once DONE is seen
-//   MemPause  the memory stops answering at `at` for 2 x WATCHDOG cycles, then answers all it
-//             was asked (the watchdog ends the frame, the abort drains the answers)
+//   MemPause  the memory stops answering at `at` for 1.5 x WATCHDOG cycles, then answers all
+//             it was asked (the watchdog ends the frame, the abort drains the answers)
 //   Reset     rst_ni at `at` (the memory drops what is in flight), then the core programmed again
 struct SimFault {
   enum class Kind { Abort, MemHang, MemPause, Reset } kind = Kind::Abort;

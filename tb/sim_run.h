@@ -152,16 +152,14 @@ class SimRun {
         fail("hang: no DONE after the fault within " + std::to_string(limit_) + " cycles");
         break;
       }
-      if (f.kind == K::MemPause && mem_.hung() && h_.cycle() - tf >= 2 * uint64_t(opt_.watchdog)) mem_.hang(false);
+      if (f.kind == K::MemPause && mem_.hung() && h_.cycle() - tf >= 3 * uint64_t(opt_.watchdog) / 2) mem_.hang(false);
       cycle();
       if (pixels_.size() != seen) seen = pixels_.size(), quiet = h_.cycle();
     }
     o.to_done = h_.cycle() - tf;
     o.to_quiet = quiet - tf;
-    if (f.kind == K::MemHang) {
-      mem_.hang(false);
-      mem_.drop_in_flight();
-    }
+    mem_.hang(false);  // a pause may outlast a frame that needed no more reads
+    if (f.kind == K::MemHang) mem_.drop_in_flight();
     for (int i = 0; i < 4; ++i) cycle();
     if (pixels_.size() != seen) fail("pixel stream: a pixel after the cut frame's DONE");
     o.status = axil_read(tvr::reg::kStatus);

@@ -24,7 +24,7 @@ constexpr uint32_t kWarpT0 = 0x090, kWarpT1 = 0x094, kOutSize = 0x098;
 constexpr uint32_t kSliceOx = 0x0A0, kSliceOy = 0x0A4, kSliceOz = 0x0A8;
 constexpr uint32_t kSliceSx = 0x0AC, kSliceSy = 0x0B0, kSliceSz = 0x0B4;
 constexpr uint32_t kSliceTx = 0x0B8, kSliceTy = 0x0BC, kSliceTz = 0x0C0, kFeatures = 0x0C4;
-constexpr uint32_t kWatchdog = 0x0C8;  // 23:0 cycles without a memory answer that end a frame, 0: off
+constexpr uint32_t kWatchdog = 0x0C8;  // 23:0 cycles without a memory answer (reads in flight) that end a frame, 0: off
 constexpr uint32_t kLutAddr = 0x0D0, kLutData = 0x0D4;
 constexpr uint32_t kCntCycles = 0x100, kCntSamples = 0x104, kCntLeaps = 0x108, kCntLeapSteps = 0x10C;
 constexpr uint32_t kCntEarlyTerm = 0x110, kCntBundles = 0x114, kCntStallReq = 0x118;
