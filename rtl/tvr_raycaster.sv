@@ -329,11 +329,12 @@ module tvr_raycaster #(
   // Bundles in the traverser and compositor: one per dispatch, less one per END beat the
   // compositor takes. An END with none in flight, or one left when the frame is done, is a
   // fault.
-  logic [BundleW:0] bundles_q, bundles_d;
-  logic             bundle_in, bundle_out;
+  localparam int unsigned BundleCntW = BundleW + 1;
+  logic [BundleCntW-1:0] bundles_q, bundles_d;
+  logic                  bundle_in, bundle_out;
   assign bundle_in  = bd_valid && bd_ready;
   assign bundle_out = !scan_mode && au_out_valid && co_ready && au_out_beat.kind == tvr_pkg::BeatEnd;
-  assign bundles_d  = bundles_q + (BundleW+1)'(bundle_in) - (BundleW+1)'(bundle_out);
+  assign bundles_d  = bundles_q + BundleCntW'(bundle_in) - BundleCntW'(bundle_out);
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) bundles_q <= '0;
     else if (start_i) bundles_q <= '0;
