@@ -214,6 +214,7 @@ std::string summary(const std::vector<std::string>& a) {
     else if (a[i] == "--smooth") s += " smooth";
     else if (a[i] == "--axes") s += " oblique";
     else if (a[i] == "--trilinear" || a[i] == "--no-leap" || a[i] == "--core-scan") s += " " + a[i].substr(2);
+    else if (a[i] == "--abort-at") s += " abort@" + a[i + 1];
     else if (a[i] == "--downsample") s += " " + std::filesystem::path(a[1]).filename().string() + "/" + a[i + 1];
   }
   return s;
