@@ -149,7 +149,7 @@ module tvr_addr_unit #(
   logic [7:0]       rsp_head [Lanes];
 
   tvr_fifo_ram #(.Depth(MetaDepth), .Width(MetaW)) u_meta (
-    .clk_i, .rst_ni,
+    .clk_i, .rst_ni, .clear_i (1'b0),
     .in_valid_i  (accept),
     .in_ready_o  (meta_ready),
     .in_data_i   ({in_beat_i, in_mask_i, in_alive_i, bank0}),
@@ -168,7 +168,7 @@ module tvr_addr_unit #(
   logic [Lanes*$clog2(MaxOutstanding+1)-1:0] rsp_count;  // FIFO status: the credits bound it
   for (genvar p = 0; p < Lanes; p++) begin : g_bank
     tvr_fifo_ram #(.Depth(MaxOutstanding), .Width(8)) u_rsp (
-      .clk_i, .rst_ni,
+      .clk_i, .rst_ni, .clear_i (1'b0),
       .in_valid_i  (mc_rsp_valid_i[p]),
       .in_ready_o  (rsp_ready[p]),
       .in_data_i   (mc_rsp_data_i[p*8 +: 8]),

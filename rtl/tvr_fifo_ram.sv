@@ -7,7 +7,8 @@
 //   room; otherwise it is written to the RAM, which is read (one entry per cycle, its data a
 //   cycle later) as soon as the output queue has room for it. So the output queue is never
 //   empty while the FIFO holds entries (empty_o = count 0), and nothing is read
-//   combinationally.
+//   combinationally. clear_i empties it at the next edge (a push or pop in that cycle is not
+//   taken).
 //   For the deep queues that cover memory latency (tvr_addr_unit, tvr_mem_arbiter).
 //   No ref twin: a handshake cell.
 module tvr_fifo_ram #(
@@ -16,6 +17,7 @@ module tvr_fifo_ram #(
 ) (
   input  logic             clk_i,
   input  logic             rst_ni,
+  input  logic             clear_i,
   input  logic             in_valid_i,
   output logic             in_ready_o,
   input  logic [Width-1:0] in_data_i,
@@ -62,6 +64,13 @@ module tvr_fifo_ram #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      wr_ptr_q     <= '0;
+      rd_ptr_q     <= '0;
+      count_q      <= '0;
+      ram_count_q  <= '0;
+      out_count_q  <= '0;
+      rd_pending_q <= 1'b0;
+    end else if (clear_i) begin
       wr_ptr_q     <= '0;
       rd_ptr_q     <= '0;
       count_q      <= '0;

@@ -18,11 +18,17 @@
 //               after it read ahead, so s_next is a minimum of registers; the template is
 //               read at the new s, the brick map (both bricks) as the segment is registered;
 //     check     the data-only part of "empty" (firsthit, average; composite via nz[]);
-//     walker    per segment: a LEAP beat (1 cycle), its SAMPLE beats (1 per cycle; the
-//               template read a step ahead), or END.
-//   So a leap over one brick costs 1 cycle, a walk 1 cycle per step, a bundle 1 cycle (END)
-//   on top, set-up hidden. When the feedback says every lane is done the walker ends the
-//   bundle at once and the segments already made for it are dropped in the same cycle.
+//               firsthit and composite leap an empty run here (no beat) and queue the rest;
+//     queue     SegQueue segments (tvr_fifo_ram), so the generator leaps while the walker walks;
+//     walker    per segment: a LEAP beat (1 cycle; average, MinIP), a leap without a beat
+//               (1 cycle; MIP), its SAMPLE beats (1 per cycle; the template read a step
+//               ahead), or END.
+//   So a leap over one brick costs the generator 1 cycle (and the walker none in firsthit and
+//   composite, 1 in the other modes), a walk 1 cycle per step, a bundle 1 cycle (END) on top,
+//   set-up hidden. When the feedback says every lane is done the walker ends the bundle at
+//   once; the segments already made for it are dropped in the same cycle (the queue emptied
+//   when the generator is still on that bundle; otherwise one per cycle as they reach the
+//   walker).
 //   fb_*: the compositor's lane state (done, running max / min) for bundle number fb_bundle_i;
 //   used only when it is this bundle, and only to stop or leap less (section 5).
 //   HasLeap = 0 (small FPGAs) builds none of the leaping hardware (no brick map, nz[], crossing
@@ -37,6 +43,7 @@ module tvr_leap_traverser #(
   parameter int unsigned BrickLog2  = 3,
   parameter int unsigned MaxDimLog2 = 8,
   parameter int unsigned BundleW    = 19,
+  parameter int unsigned SegQueue   = 8,      // segments between the check stage and the walker
   localparam int unsigned BrickW    = MaxDimLog2 - BrickLog2,   // bits per brick coordinate
   localparam int unsigned BmAddrW   = 3 * BrickW
 ) (
@@ -164,6 +171,7 @@ module tvr_leap_traverser #(
     logic               last;
   } bundle_t;
 
+  localparam int unsigned SegW = 2 + 9 + 9 + 2 * 10 + BundleW + 12 + 12 + Lanes + 1;   // seg_t
   typedef struct packed {
     logic [1:0]         kind;
     logic [8:0]         s;
@@ -189,7 +197,7 @@ module tvr_leap_traverser #(
   // The records with fields are declared here, not in the generate blocks below: Yosys 0.23
   // resolves a struct field only of a signal declared outside them.
   bundle_t            sa_q, sb_q, sc_q;   // leap: set-up stages A, B, C; no leap: A, walker
-  seg_t               g_seg, s1_q, s2_q;  // leap: generator, check, walker
+  seg_t               g_seg, s1_q, s2_q, hd_q;  // leap: generator, check, queue, walker
   tvr_pkg::ray_beat_t dec_beat;           // the beat into the output skid register
 
   if (HasLeap) begin : g_leap
@@ -705,16 +713,42 @@ module tvr_leap_traverser #(
     assign s2_static_empty = (cfg_i.mode == tvr_pkg::ModeComposite)
         ? (s2_nz_lo_q > {1'b0, s2_mx_lo_q}) && (s2_nz_hi_q > {1'b0, s2_mx_hi_q}) : s2_static_empty_q;
 
+    // Stage 2 -> segment queue -> walker. In first hit and composite a run whose bricks are
+    // empty is leapt here, without a beat, and never reaches the walker, so a leap costs the
+    // walker no cycle: the generator runs up to SegQueue segments ahead of it, leaping while it
+    // walks. Every other segment waits in the queue (tvr_fifo_ram: its head, the walker's segment
+    // hd_q, from a register).
+    logic s2_drop, sq_in_valid, sq_in_ready, hd_valid, hd_pop, hd_static_empty;
+    logic [7:0] hd_mm, hd_bound;
+    logic [$clog2(SegQueue+1)-1:0] sq_count;
+    logic       sq_full, sq_empty;
+    assign s2_drop     = s2_valid_q && !s2_kill && (s2_q.kind == SegRun) && s2_static_empty &&
+                         (cfg_i.mode == tvr_pkg::ModeFirstHit || cfg_i.mode == tvr_pkg::ModeComposite);
+    assign sq_in_valid = s2_valid_q && !s2_kill && !s2_drop;
+    // Emptied at a frame's start, and on an abort while the generator is still on the walker's
+    // bundle: every queued segment is then that bundle's (s1 and s2 drop theirs).
+    logic sq_clear;
+    assign sq_clear    = prep_i || g_dead;
+    assign s2_pop      = s2_kill || s2_drop || sq_in_ready;
+    tvr_fifo_ram #(.Depth(SegQueue), .Width(SegW + 17)) u_seg_queue (
+      .clk_i, .rst_ni, .clear_i (sq_clear),
+      .in_valid_i (sq_in_valid), .in_ready_o (sq_in_ready),
+      .in_data_i ({s2_q, s2_static_empty, s2_mm_q, s2_bound_q}),
+      .out_valid_o (hd_valid), .out_ready_i (hd_pop),
+      .out_data_o ({hd_q, hd_static_empty, hd_mm, hd_bound}),
+      .count_o (sq_count), .full_o (sq_full), .empty_o (sq_empty)
+    );
+
     // ---------------------------------------------------------------- walker
-    logic       in_run_q;   // sampling a run: at step w_s_q of segment s2_q
+    logic       in_run_q;   // sampling a run: at step w_s_q of segment hd_q
     logic [8:0] w_s_q;
 
     logic head, stale;
-    assign head  = s2_valid_q && (s2_q.bundle == w_bundle_q);
-    assign stale = s2_valid_q && (s2_q.bundle != w_bundle_q);   // left over from an abort
+    assign head  = hd_valid && (hd_q.bundle == w_bundle_q);
+    assign stale = hd_valid && (hd_q.bundle != w_bundle_q);   // left over from an abort
 
     logic [8:0] w_s;
-    assign w_s = in_run_q ? w_s_q : s2_q.s;
+    assign w_s = in_run_q ? w_s_q : hd_q.s;
 
     // Offsets at w_s: the segment's own at its first step, then the walker's template read
     // (made as the run moves on to w_s + 1).
@@ -722,10 +756,10 @@ module tvr_leap_traverser #(
     logic [9:0]         w_ta, w_tb;
     logic signed [13:0] w_a_lo;
     logic [8:0]         w_b, w_k;
-    assign w_ta   = in_run_q ? w_ta_q : s2_q.ta;
-    assign w_tb   = in_run_q ? w_tb_q : s2_q.tb;
-    assign w_a_lo = 14'(s2_q.i_lo) + 14'($signed(w_ta));
-    assign w_b    = 9'(14'(s2_q.j) + 14'($signed(w_tb)));
+    assign w_ta   = in_run_q ? w_ta_q : hd_q.ta;
+    assign w_tb   = in_run_q ? w_tb_q : hd_q.tb;
+    assign w_a_lo = 14'(hd_q.i_lo) + 14'($signed(w_ta));
+    assign w_b    = 9'(14'(hd_q.j) + 14'($signed(w_tb)));
     assign w_k    = cfg_i.k_dir ? nk - 9'd1 - w_s : w_s;
 
     logic fb_match;
@@ -735,12 +769,12 @@ module tvr_leap_traverser #(
     always_comb begin
       for (int unsigned l = 0; l < Lanes; l++) begin
         in_vol[l]    = (w_a_lo + $signed(14'(l)) >= 0) && (w_a_lo + $signed(14'(l)) < na_s);
-        lane_done[l] = !s2_q.alive[l] || (fb_match && fb_done_i[l]);
+        lane_done[l] = !hd_q.alive[l] || (fb_match && fb_done_i[l]);
       end
       mask = in_vol & ~lane_done;
     end
 
-    // MIP / MinIP: every lane against both bricks (s2_mm_q), with its running max / min: the
+    // MIP / MinIP: every lane against both bricks (hd_mm), with its running max / min: the
     // larger (smaller) of the compositor's, a memory latency late, and the walker's own bound
     // own_q. A lane that took a sample in a run has a running max >= the smaller min (MIP;
     // MinIP: a running min <= the larger max) of the run's two bricks, so own_q never passes
@@ -753,17 +787,17 @@ module tvr_leap_traverser #(
       assign fb_mn   = fb_match ? fb_min_i[l*8 +: 8] : 8'd255;
       assign run_max = (fb_mx > own_q[l*8 +: 8]) ? fb_mx : own_q[l*8 +: 8];
       assign run_min = (fb_mn < own_q[l*8 +: 8]) ? fb_mn : own_q[l*8 +: 8];
-      assign lane_blocks[l] = (cfg_i.mode == tvr_pkg::ModeMip) ? (s2_mm_q > run_max) : (s2_mm_q < run_min);
+      assign lane_blocks[l] = (cfg_i.mode == tvr_pkg::ModeMip) ? (hd_mm > run_max) : (hd_mm < run_min);
     end
     logic run_empty;
     assign run_empty = (cfg_i.mode == tvr_pkg::ModeMip || cfg_i.mode == tvr_pkg::ModeMinIp)
-                     ? !(|lane_blocks) : s2_static_empty;
+                     ? !(|lane_blocks) : hd_static_empty;
 
     logic all_done, is_end_seg, do_leap, run_last, leap_beat, leap_now;
     assign all_done   = &lane_done;
-    assign is_end_seg = s2_q.kind == SegEnd;
-    assign do_leap    = (s2_q.kind == SegRun) && !in_run_q && run_empty;
-    assign run_last   = (w_s + 9'd1) == (s2_q.s + s2_q.n);   // last step of the segment
+    assign is_end_seg = hd_q.kind == SegEnd;
+    assign do_leap    = (hd_q.kind == SegRun) && !in_run_q && run_empty;
+    assign run_last   = (w_s + 9'd1) == (hd_q.s + hd_q.n);   // last step of the segment
     // Only average (the steps count) and MinIP (a leaped brick is seen) read a LEAP beat; in
     // the other modes a leap leaves the walker without one.
     assign leap_beat  = cfg_i.mode == tvr_pkg::ModeAverage || cfg_i.mode == tvr_pkg::ModeMinIp;
@@ -777,12 +811,12 @@ module tvr_leap_traverser #(
       early         = 1'b0;
       dec_mask      = mask;
       dec_beat.kind = tvr_pkg::BeatSample;
-      dec_beat.last = s2_q.last;
+      dec_beat.last = hd_q.last;
       dec_beat.s    = w_s;
       dec_beat.a    = 11'(w_a_lo);
       dec_beat.b    = w_b;
       dec_beat.k    = w_k;
-      dec_beat.n    = s2_q.n;
+      dec_beat.n    = hd_q.n;
       if (head) begin
         if (is_end_seg) begin
           dec_valid     = 1'b1;
@@ -810,9 +844,9 @@ module tvr_leap_traverser #(
       else for (int unsigned l = 0; l < Lanes; l++) begin
         if (prep_i || (dec_fire && dec_beat.kind == tvr_pkg::BeatEnd))
           own_q[l*8 +: 8] <= (cfg_i.mode == tvr_pkg::ModeMip) ? 8'd0 : 8'd255;
-        else if (dec_fire && dec_beat.kind == tvr_pkg::BeatSample && s2_q.kind == SegRun && dec_mask[l]) begin
-          if (cfg_i.mode == tvr_pkg::ModeMip) own_q[l*8 +: 8] <= (s2_bound_q > own_q[l*8 +: 8]) ? s2_bound_q : own_q[l*8 +: 8];
-          else                                own_q[l*8 +: 8] <= (s2_bound_q < own_q[l*8 +: 8]) ? s2_bound_q : own_q[l*8 +: 8];
+        else if (dec_fire && dec_beat.kind == tvr_pkg::BeatSample && hd_q.kind == SegRun && dec_mask[l]) begin
+          if (cfg_i.mode == tvr_pkg::ModeMip) own_q[l*8 +: 8] <= (hd_bound > own_q[l*8 +: 8]) ? hd_bound : own_q[l*8 +: 8];
+          else                                own_q[l*8 +: 8] <= (hd_bound < own_q[l*8 +: 8]) ? hd_bound : own_q[l*8 +: 8];
         end
       end
     end
@@ -820,20 +854,20 @@ module tvr_leap_traverser #(
     // The head segment leaves: stale; END / early END / LEAP beat taken; a step (or a run's last
     // step) taken or skipped (no lane to sample).
     logic step_done;
-    assign step_done = (s2_q.kind == SegStep) || run_last;
+    assign step_done = (hd_q.kind == SegStep) || run_last;
     always_comb begin
-      s2_pop = stale;
+      hd_pop = stale;
       if (head) begin
-        if (is_end_seg || all_done) s2_pop = dec_fire;
-        else if (do_leap) s2_pop = leap_beat ? dec_fire : 1'b1;
-        else s2_pop = step_done && (dec_fire || !dec_valid);
+        if (is_end_seg || all_done) hd_pop = dec_fire;
+        else if (do_leap) hd_pop = leap_beat ? dec_fire : 1'b1;
+        else hd_pop = step_done && (dec_fire || !dec_valid);
       end
     end
 
     // A run moves on to its next step.
     logic       w_adv;
     logic [8:0] w_s_next;
-    assign w_adv    = !s2_pop && head && !is_end_seg && !all_done && !do_leap && s2_q.kind == SegRun &&
+    assign w_adv    = !hd_pop && head && !is_end_seg && !all_done && !do_leap && hd_q.kind == SegRun &&
                       (dec_fire || !dec_valid);
     assign w_s_next = w_s + 9'd1;
 
@@ -847,7 +881,7 @@ module tvr_leap_traverser #(
         in_run_q   <= 1'b0;
       end else begin
         if (dec_fire && dec_beat.kind == tvr_pkg::BeatEnd) w_bundle_q <= w_bundle_q + 1'b1;
-        if (s2_pop) in_run_q <= 1'b0;
+        if (hd_pop) in_run_q <= 1'b0;
         else if (w_adv) begin
           in_run_q <= 1'b1;
           w_s_q    <= w_s_next;
@@ -872,19 +906,19 @@ module tvr_leap_traverser #(
       .clk_i, .rst_ni,
       .in_valid_i (dec_valid),
       .in_ready_o (dec_ready),
-      .in_data_i  ({dec_beat, dec_mask, s2_q.alive}),
+      .in_data_i  ({dec_beat, dec_mask, hd_q.alive}),
       .out_valid_o,
       .out_ready_i,
       .out_data_o ({out_beat_o, out_mask_o, out_alive_o})
     );
 
-    assign evt_leap_o       = leap_now && (leap_beat ? dec_fire : 1'b1);
-    assign evt_leap_steps_o = dec_beat.n;
+    assign evt_leap_o       = s2_drop || (leap_now && (leap_beat ? dec_fire : 1'b1));
+    assign evt_leap_steps_o = s2_drop ? s2_q.n : dec_beat.n;
     assign evt_bundle_o     = dec_fire && (dec_beat.kind == tvr_pkg::BeatEnd);
     assign evt_early_term_o = abort;
 
     logic unused;
-    assign unused = ^{cfg_i, lut_wr_i, g_a_hi[13:12], g_b[13:9], w_a_lo[13:11], tpl_addr_i, cross_a_addr_i, cross_b_addr_i};
+    assign unused = ^{cfg_i, lut_wr_i, sq_count, sq_full, sq_empty, g_a_hi[13:12], g_b[13:9], w_a_lo[13:11], tpl_addr_i, cross_a_addr_i, cross_b_addr_i};
   end else begin : g_no_leap
     // ---------------------------------------------------------------- tables
     // The template (one reader: the walker) and the crossing tables (readers: s_in and s_out
@@ -1109,9 +1143,10 @@ module tvr_leap_traverser #(
     assign g_seg = '0;
     assign s1_q  = '0;
     assign s2_q  = '0;
+    assign hd_q  = '0;
 
     logic unused;
-    assign unused = ^{cfg_i, lut_wr_i, bm_we_i, sc_q, g_seg, s1_q, s2_q, bm_addr_i, bm_data_i, fb_max_i, fb_min_i, w_a_lo[13:11],
+    assign unused = ^{cfg_i, lut_wr_i, bm_we_i, sc_q, g_seg, s1_q, s2_q, hd_q, bm_addr_i, bm_data_i, fb_max_i, fb_min_i, w_a_lo[13:11],
                       tpl_addr_i, cross_a_addr_i, cross_b_addr_i};
   end
 endmodule

@@ -81,7 +81,7 @@ module tvr_mem_arbiter #(
     assign push = mem_req_valid_o[p] && mem_req_ready_i[p];
     assign pop  = mem_rsp_valid_i[p] && !ids_empty;
     tvr_fifo_ram #(.Depth(Depth), .Width(IdW)) u_ids (
-      .clk_i, .rst_ni,
+      .clk_i, .rst_ni, .clear_i (1'b0),
       .in_valid_i  (push),
       .in_ready_o  (ids_ready),
       .in_data_i   (sel_id),

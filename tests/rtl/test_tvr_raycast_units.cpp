@@ -87,14 +87,16 @@ void fifo_ram_random(Dut& dut, unsigned depth, uint32_t seed) {
   std::deque<uint32_t> model;
   const unsigned odds[5] = {0, 1, 8, 15, 16};   // in 16ths
   unsigned push_odds = 8, pop_odds = 8, full_cycles = 0, empty_cycles = 0;
-  unsigned full_push_pop = 0, pops = 0;
+  unsigned full_push_pop = 0, pops = 0, clears = 0;
+  dut.clear_i = 0;
   for (int cyc = 0; cyc < 40000; ++cyc) {
     if (cyc % 64 == 0) {
       push_odds = odds[rng() % 5];
       pop_odds = odds[rng() % 5];
     }
-    const bool push = rng() % 16 < push_odds, pop = rng() % 16 < pop_odds;
+    const bool push = rng() % 16 < push_odds, pop = rng() % 16 < pop_odds, clear = rng() % 512 == 0;
     const uint32_t data = rng() & 0xFFFF;
+    dut.clear_i = clear;
     dut.in_valid_i = push;
     dut.in_data_i = data;
     dut.out_ready_i = pop;
@@ -108,6 +110,12 @@ void fifo_ram_random(Dut& dut, unsigned depth, uint32_t seed) {
     full_cycles += model.size() == depth;
     empty_cycles += model.empty();
     full_push_pop += model.size() == depth && push && pop;
+    if (clear) {   // emptied; this cycle's push and pop are not taken
+      clears += !model.empty();
+      model.clear();
+      tick();
+      continue;
+    }
     if (pop && !model.empty()) {
       model.pop_front();
       ++pops;
@@ -115,6 +123,7 @@ void fifo_ram_random(Dut& dut, unsigned depth, uint32_t seed) {
     if (push && dut.in_ready_o) model.push_back(data);
     tick();
   }
+  CHECK(clears > 20);
   CHECK(full_cycles > 1000);
   CHECK(empty_cycles > 1000);
   CHECK(full_push_pop > 50);   // a push while full is refused even when a pop frees a slot
@@ -190,6 +199,7 @@ TEST_CASE("fifo: order, count, full and empty under random traffic", "[rtl]") {
 
 TEST_CASE("fifo_ram: order, count, full and empty under random traffic, no bubble", "[rtl]") {
   auto dut = std::make_unique<Vtvr_fifo_ram>();
+  dut->clear_i = 0;
   queue_traffic<true>(*dut, 37);
   dut->final();
 }
