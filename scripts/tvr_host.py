@@ -6,6 +6,14 @@
   tvr_host.py --port DEV write ADDR DATA
   tvr_host.py --port DEV load VOLUME [--dims NXxNYxNZ]
   tvr_host.py --port DEV frame --regs REGS [--volume VOLUME [--dims NXxNYxNZ]] --out FILE.png
+  tvr_host.py --port DEV show --regs REGS [--image FILE.img] [--stats FILE]
+
+`show` drives the ULX3S DVI system (rtl/board/tvr_board_sdram_system.sv): FILE.img is the
+board's memory image written by `tvr board-image` (tvr's own readers and window/level; loaded
+at SDRAM byte address 0), REGS one or more frames of register writes (each ending with CTRL
+START, as `tvr board-image --regs` or `tvr-sim --dump-regs` writes them). The volume's
+registers go first, then CTRL.SCAN builds the core's brick map from the SDRAM; then each frame
+is written, started and waited for (STATUS.DONE); the board shows it on its screen.
 
 VOLUME is raw 8-bit, x fastest (voxel (x,y,z) at x + nx*(y + ny*z)); its dims come from
 --dims or from a NAME.NXxNYxNZ file name. REGS is the register dump of one frame written by
@@ -28,6 +36,9 @@ STATUS_BASE = 0xA0
 REG_CTRL, REG_STATUS, REG_ID, REG_PARAMS = 0x000, 0x004, 0x008, 0x00C
 REG_VOL_DIMS, REG_VOL_SY, REG_VOL_SZ, REG_OUT_SIZE, REG_CNT_CYCLES = 0x014, 0x018, 0x01C, 0x098, 0x100
 REG_OP, REG_MODE, REG_FEATURES = 0x010, 0x04C, 0x0C4
+REG_LUT_ADDR, REG_LUT_DATA = 0x0D0, 0x0D4
+CTRL_START, CTRL_SCAN = 1 << 0, 1 << 1
+STATUS_DONE, STATUS_ERROR, STATUS_BRICKS_VALID = 1 << 1, 1 << 2, 1 << 3
 FEATURE_SHADE, FEATURE_SLICE, FEATURE_LEAP, FEATURE_BILINEAR = 1 << 0, 1 << 1, 1 << 2, 1 << 3
 FEATURE_COMPOSITE = 1 << 5
 MODE_COMPOSITE = 4
@@ -252,6 +263,33 @@ def cmd_load(board, path, dims_arg):
     return dims, sy, sz
 
 
+def check_frame(board, writes, path):
+    """Refuses a frame the board's core cannot render; clears MODE.leap where it has no leaping."""
+    regs = dict(writes)
+    if REG_OUT_SIZE not in regs:
+        raise HostError("%s: no OUT_SIZE write" % path)
+    features = board.read(REG_FEATURES)
+    if regs.get(REG_OP, 0) & 1 and not features & FEATURE_SLICE:
+        raise HostError("%s: a slice, but this board's core is built without slices (FEATURES 0x%x)" %
+                        (path, features))
+    render = regs.get(REG_OP, 0) & 1 == 0
+    mode = regs.get(REG_MODE, 0)
+    if mode & MODE_SHADE and not features & FEATURE_SHADE:
+        raise HostError("%s: a shaded frame, but this board's core is built without shading (FEATURES 0x%x)" %
+                        (path, features))
+    if render and mode & MODE_BILINEAR and not features & FEATURE_BILINEAR:
+        raise HostError("%s: a bilinear warp, but this board's core has only the nearest warp (FEATURES 0x%x); "
+                        "dump the registers with --warp nearest" % (path, features))
+    if render and (mode & 7) == MODE_COMPOSITE and not features & FEATURE_COMPOSITE:
+        raise HostError("%s: a composite frame, but this board's core is built without compositing (FEATURES 0x%x); "
+                        "use firsthit, average, mip or minip" % (path, features))
+    if render and mode & MODE_LEAP and not features & FEATURE_LEAP:
+        # Leaping changes no pixel, only the number of samples: render without it.
+        writes = [(a, d & ~MODE_LEAP if a == REG_MODE else d) for a, d in writes]
+        print("tvr_host: this board's core has no space leaping: MODE.leap cleared (the same image)")
+    return writes
+
+
 def cmd_frame(board, args):
     writes = read_regs(args.regs)
     regs = dict(writes)
@@ -267,27 +305,7 @@ def cmd_frame(board, args):
         if regs.get(REG_VOL_SY, sy) != sy:
             raise HostError("%s: VOL_SY is %d, the board's P=%d needs %d (dump with --lanes %d)" %
                             (args.regs, regs[REG_VOL_SY], lanes, sy, lanes))
-    if REG_OUT_SIZE not in regs:
-        raise HostError("%s: no OUT_SIZE write" % args.regs)
-    features = board.read(REG_FEATURES)
-    if regs.get(REG_OP, 0) & 1 and not features & FEATURE_SLICE:
-        raise HostError("%s: a slice, but this board's core is built without slices (FEATURES 0x%x)" %
-                        (args.regs, features))
-    render = regs.get(REG_OP, 0) & 1 == 0
-    mode = regs.get(REG_MODE, 0)
-    if mode & MODE_SHADE and not features & FEATURE_SHADE:
-        raise HostError("%s: a shaded frame, but this board's core is built without shading (FEATURES 0x%x)" %
-                        (args.regs, features))
-    if render and mode & MODE_BILINEAR and not features & FEATURE_BILINEAR:
-        raise HostError("%s: a bilinear warp, but this board's core has only the nearest warp (FEATURES 0x%x); "
-                        "dump the registers with --warp nearest" % (args.regs, features))
-    if render and (mode & 7) == MODE_COMPOSITE and not features & FEATURE_COMPOSITE:
-        raise HostError("%s: a composite frame, but this board's core is built without compositing (FEATURES 0x%x); "
-                        "use firsthit, average, mip or minip" % (args.regs, features))
-    if render and mode & MODE_LEAP and not features & FEATURE_LEAP:
-        # Leaping changes no pixel, only the number of samples: render without it.
-        writes = [(a, d & ~MODE_LEAP if a == REG_MODE else d) for a, d in writes]
-        print("tvr_host: this board's core has no space leaping: MODE.leap cleared (the same image)")
+    writes = check_frame(board, writes, args.regs)
     w, h = regs[REG_OUT_SIZE] & 0xFFFF, regs[REG_OUT_SIZE] >> 16
     board.write_many(writes)  # the last write is CTRL START
     t0 = time.monotonic()
@@ -306,6 +324,88 @@ def cmd_frame(board, args):
     print("tvr_host: %dx%d frame -> %s (%d core cycles, %.1f s over the UART)" % (w, h, args.out, cycles, secs))
 
 
+def read_frames(path):
+    """The frames of a register file: runs of writes, each ending with CTRL START."""
+    frames, cur = [], []
+    for a, d in read_regs(path):
+        cur.append((a, d))
+        if a == REG_CTRL and d & CTRL_START:
+            frames.append(cur)
+            cur = []
+    if cur:
+        raise HostError("%s: the last %d writes are not followed by CTRL START" % (path, len(cur)))
+    return frames
+
+
+def frame_delta(prev, writes):
+    """The writes of a frame that change something after the frame `prev` (None: all of them):
+    a plain register only when its value differs from the last one written, the LUT block
+    (LUT_ADDR with its LUT_DATA runs) only when it differs from the last frame's; CTRL always."""
+    def split(ws):
+        regs, luts = [], []
+        for a, d in ws:
+            (luts if a in (REG_LUT_ADDR, REG_LUT_DATA) else regs).append((a, d))
+        return regs, luts
+    regs, luts = split(writes)
+    if prev is None:
+        return writes
+    prev_regs, prev_luts = split(prev)
+    last = dict(prev_regs)
+    out = [(a, d) for a, d in regs[:-1] if a == REG_CTRL or last.get(a) != d]
+    if luts != prev_luts:
+        out += luts
+    return out + regs[-1:]  # CTRL START last
+
+
+def wait_status(board, bit, what, timeout):
+    t0 = time.monotonic()
+    while True:
+        status = board.read(REG_STATUS)
+        if status & STATUS_ERROR:
+            raise HostError("%s: the core reports error code %d (STATUS 0x%08x)" % (what, (status >> 8) & 0xFF, status))
+        if status & bit:
+            return status
+        if time.monotonic() - t0 > timeout:
+            raise HostError("%s: no answer from the core in %.0f s (STATUS 0x%08x)" % (what, timeout, status))
+
+
+def cmd_show(board, args):
+    frames = read_frames(args.regs)
+    if board_lanes(board) == 0:
+        raise HostError("PARAMS reads P = 0")
+    frames = [check_frame(board, f, args.regs) for f in frames]
+    if args.image:
+        try:
+            with open(args.image, "rb") as f:
+                image = f.read()
+        except OSError as e:
+            raise HostError("%s: %s" % (args.image, e.strerror))
+        t0 = time.monotonic()
+        board.load_flat(image)
+        print("tvr_host: loaded %s (%d bytes) in %.1f s" % (args.image, len(image), time.monotonic() - t0))
+    geometry = [(a, d) for a, d in frames[0] if a in (REG_VOL_DIMS, REG_VOL_SY, REG_VOL_SZ)]
+    if len(geometry) != 3:
+        raise HostError("%s: the first frame does not write VOL_DIMS, VOL_SY and VOL_SZ" % args.regs)
+    board.write_many(geometry)
+    board.write(REG_CTRL, CTRL_SCAN)
+    wait_status(board, STATUS_BRICKS_VALID, "brick scan", args.wait)
+    lines = []
+    prev = None
+    for n, writes in enumerate(frames):
+        t0 = time.monotonic()
+        delta = frame_delta(prev, writes)
+        prev = writes
+        board.write_many(delta)  # the last write is CTRL START
+        wait_status(board, STATUS_DONE, "frame %d" % n, args.wait)
+        cycles = board.read(REG_CNT_CYCLES)
+        lines.append("frame %d: %d core cycles, %d register writes" % (n, cycles, len(delta)))
+        print("tvr_host: frame %d on screen: %d core cycles, %d register writes (%.2f s here)" %
+              (n, cycles, len(delta), time.monotonic() - t0))
+    if args.stats:
+        with open(args.stats, "w") as f:
+            f.write("\n".join(lines) + "\n")
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description="drive a tvr board over its UART")
     ap.add_argument("--port", required=True, help="serial device, e.g. /dev/ttyUSB1")
@@ -322,6 +422,11 @@ def main(argv):
     p.add_argument("--dims")
     p.add_argument("--out", required=True)
     p.add_argument("--depth")
+    p = sub.add_parser("show")
+    p.add_argument("--regs", required=True)
+    p.add_argument("--image")
+    p.add_argument("--stats")
+    p.add_argument("--wait", type=float, default=60.0, help="seconds a scan or a frame may take")
     args = ap.parse_args(argv)
     try:
         board = Board(SerialPort(args.port, args.baud, args.timeout))
@@ -336,6 +441,8 @@ def main(argv):
             cmd_load(board, args.volume, args.dims)
         elif args.cmd == "frame":
             cmd_frame(board, args)
+        elif args.cmd == "show":
+            cmd_show(board, args)
     except HostError as e:
         print("tvr_host: %s" % e, file=sys.stderr)
         return 1

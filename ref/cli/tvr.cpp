@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tvr/board_image.h"
 #include "tvr/cli_options.h"
 #include "tvr/fast_renderer.h"
 #include "tvr/ideal.h"
@@ -39,6 +40,8 @@ struct TvrOptions {
   bool psnr = false;      // --psnr
   int frames = 1;         // --frames N
   double azimuth_step = 0;  // --azimuth-step DEG
+  std::string image;      // board-image --image FILE
+  std::string regs;       // board-image --regs FILE
 };
 
 // PATTERN with one printf-style integer conversion (%d, %03d, ...) filled with n; a name
@@ -69,18 +72,38 @@ void check_pattern(const std::string& flag, const std::string& pattern, int fram
     throw tvr::UsageError(flag + " '" + pattern + "': the frame number must be one %d (e.g. %03d), and no other %");
 }
 
-// The view of frame n of a turntable: the azimuth advanced by n steps, about the --vup axis.
-tvr::View frame_view(const tvr::CliOptions& o, double step, int n) {
-  tvr::View v = o.view;
-  if (n == 0 || step == 0) return v;
-  if (o.angles) {
-    tvr::view_from_angles((*o.angles)[0] + step * n, (*o.angles)[1], v, o.angles_axis);
-    return v;
+void write_bytes(const std::string& path, const void* data, size_t n) {
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw tvr::Error(path + ": cannot write (" + std::strerror(errno) + ")");
+  const bool ok = std::fwrite(data, 1, n, f) == n;
+  if (std::fclose(f) != 0 || !ok) throw tvr::Error(path + ": write failed");
+}
+
+// `tvr board-image`: the ULX3S board's memory image of the volume (tvr's readers and
+// window/level) and the register writes of --frames views, for scripts/tvr_host.py show.
+int board_image_command(const tvr::CliOptions& o, const TvrOptions& t) {
+  if (t.image.empty() && t.regs.empty()) throw tvr::UsageError("board-image: give --image FILE and/or --regs FILE");
+  if (o.command != "board-image") throw tvr::UsageError("--image and --regs belong to board-image");
+  const tvr::Volume vol = tvr::load_source(o);
+  std::vector<tvr::FrameConfig> frames;
+  for (int n = 0; n < t.frames; ++n) {
+    tvr::CliOptions on = o;
+    on.view = tvr::turntable_view(o, t.azimuth_step, n);
+    frames.push_back(tvr::make_config(on, vol));
   }
-  const glm::dmat3 r = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(step * n), glm::normalize(o.view.vup)));
-  v.vpn = r * v.vpn;
-  v.vup = r * v.vup;
-  return v;
+  if (!t.image.empty()) {
+    const std::vector<uint8_t> img = tvr::board_image(vol, frames[0].lanes);
+    write_bytes(t.image, img.data(), img.size());
+    const tvr::BoardBrickGrid g = tvr::board_brick_grid(vol, frames[0].lanes);
+    std::printf("tvr: %s: %dx%dx%d as %ux%ux%u bricks of 8^3, %zu bytes\n", t.image.c_str(), vol.nx(), vol.ny(), vol.nz(),
+                g.nbx, g.nby, g.nbz, img.size());
+  }
+  if (!t.regs.empty()) {
+    const std::string text = tvr::register_file_text(frames);
+    write_bytes(t.regs, text.data(), text.size());
+    std::printf("tvr: %s: %d frame(s) of register writes\n", t.regs.c_str(), t.frames);
+  }
+  return 0;
 }
 
 void write_outputs(const tvr::CliOptions& o, const tvr::FrameConfig& cfg, const tvr::FrameResult& res, int n) {
@@ -135,7 +158,12 @@ void print_stats(const tvr::FrameConfig& cfg, const tvr::FrameResult& res, const
 int run(int argc, char** argv) {
   tvr::CliParser parser("tvr");
   parser.add_command("view", "an interactive window (tvr-view; its flags: tvr view --help)");
+  parser.add_command("board-image", "the ULX3S board's memory image (--image) and frames' registers (--regs)");
   TvrOptions t;
+  parser.add_option("--image", "FILE", "board-image: the volume as the board's SDRAM image (bricks of 8^3)",
+                    [&t](const std::string& v) { t.image = v; });
+  parser.add_option("--regs", "FILE", "board-image: the register writes of each frame (--frames views), for tvr_host.py",
+                    [&t](const std::string& v) { t.regs = v; });
   parser.add_option("--engine", "fast|model", "render with the fast path (default) or the stage model", [&t](const std::string& v) {
     if (v != "fast" && v != "model") throw tvr::UsageError("--engine '" + v + "' is not fast or model");
     t.fast = v == "fast";
@@ -155,6 +183,7 @@ int run(int argc, char** argv) {
   check_pattern("--base-plane-out", o.base_plane_out, t.frames);
   if (t.frames > 1 && o.command == "slice") throw tvr::UsageError("--frames applies to render, not slice");
   if (t.psnr && !o.stats) throw tvr::UsageError("--psnr is a --stats line: give --stats too");
+  if (o.command == "board-image" || !t.image.empty() || !t.regs.empty()) return board_image_command(o, t);
 
   // A frame allocates a few MB of planes, some on the pool's threads; kept in the heap they are
   // reused frame after frame, where glibc's defaults (mmap above 128 KB, the heap's top given
@@ -169,7 +198,7 @@ int run(int argc, char** argv) {
   double prepared_ms = 0;
   for (int n = 0; n < t.frames; ++n) {
     tvr::CliOptions on = o;
-    on.view = frame_view(o, t.azimuth_step, n);
+    on.view = tvr::turntable_view(o, t.azimuth_step, n);
     const tvr::FrameConfig cfg = tvr::make_config(on, vol);
     const double cpu0 = cpu_ms();
     const tvr::FrameResult res = fast ? fast->render(cfg) : tvr::render_frame(cfg, vol, o.threads);

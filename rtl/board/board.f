@@ -14,3 +14,9 @@ tvr_dvi_out.sv
 tvr_sdram_ctrl.sv
 tvr_brick_cache.sv
 tvr_sdram_arbiter.sv
+tvr_recip.sv
+tvr_vol_geometry.sv
+tvr_vol_addr_map.sv
+tvr_sdram_byte_writer.sv
+tvr_frame_buffer.sv
+tvr_board_sdram_system.sv

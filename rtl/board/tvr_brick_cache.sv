@@ -6,7 +6,9 @@
 //   in : per bank p: req_valid/ready, req_brick (brick number), req_word (word in the line,
 //        as above; the voxel is in bank p); out: rsp_valid, rsp_data, in request order, one
 //        cycle after a hit, no back-pressure (the core bounds what it has outstanding)
-//   Lines: 2^IndexW, direct mapped on the brick number's low bits, tag = the brick number.
+//   Lines: 2^IndexW, direct mapped on the brick number folded by XOR into IndexW bits (so the
+//   bricks a ray meets along any axis, numbered x fastest, fall on different lines), tag =
+//   the brick number.
 //   A bank's request waits in its slot until its brick is in the cache: a slot that hits
 //   answers and takes the next request in the same cycle (1 per cycle per bank); a miss
 //   fetches the brick of the lowest missing bank (one read request of B^3 / 16 bursts at
@@ -48,6 +50,14 @@ module tvr_brick_cache #(
   localparam int unsigned LinW  = 3 * BrickLog2;          // voxel index in a brick
   localparam int unsigned CntW  = LinW - 1;               // 16-bit words per brick
 
+  // The line of a brick: its number's IndexW-bit pieces XORed.
+  function automatic logic [IndexW-1:0] line_of(input logic [BrickW-1:0] brick);
+    logic [IndexW-1:0] l;
+    l = '0;
+    for (int i = 0; i < BrickW; i = i + IndexW) l = l ^ IndexW'(brick >> i);
+    return l;
+  endfunction
+
   // ---- tags ----
   logic [BrickW-1:0] tag_q [Lines];
   logic [Lines-1:0]  tag_valid_q;
@@ -58,8 +68,8 @@ module tvr_brick_cache #(
   logic [WordW-1:0]  slot_word_q [Lanes];
   always_comb begin
     for (int p = 0; p < Lanes; p++) begin
-      hit[p] = slot_valid_q[p] && tag_valid_q[IndexW'(slot_brick_q[p])] &&
-               tag_q[IndexW'(slot_brick_q[p])] == slot_brick_q[p];
+      hit[p] = slot_valid_q[p] && tag_valid_q[line_of(slot_brick_q[p])] &&
+               tag_q[line_of(slot_brick_q[p])] == slot_brick_q[p];
     end
   end
   assign req_ready_o = ~slot_valid_q | hit;
@@ -125,8 +135,8 @@ module tvr_brick_cache #(
         end
         default: fl_state_q <= FlIdle;   // FlSettle: the filled bank's slot is served first
       endcase
-      if (fill_o) tag_valid_q[IndexW'(miss_brick_q)] <= 1'b0;
-      if (fill_done) tag_valid_q[IndexW'(fl_brick_q)] <= 1'b1;
+      if (fill_o) tag_valid_q[line_of(miss_brick_q)] <= 1'b0;
+      if (fill_done) tag_valid_q[line_of(fl_brick_q)] <= 1'b1;
       if (invalidate_i) tag_valid_q <= '0;
     end
   end
@@ -135,7 +145,7 @@ module tvr_brick_cache #(
       fl_brick_q <= miss_brick_q;
       sd_addr_q  <= fill_base_i + 21'(miss_brick_q) * 21'(Bursts);
     end
-    if (fill_done) tag_q[IndexW'(fl_brick_q)] <= fl_brick_q;
+    if (fill_done) tag_q[line_of(fl_brick_q)] <= fl_brick_q;
   end
 
   // The two voxels of a 16-bit word: linear indices 2k and 2k + 1 (low byte first), x fastest.
@@ -158,8 +168,8 @@ module tvr_brick_cache #(
     assign we1 = fl_state_q == FlData && sd_rdata_valid_i && bank1 == LaneW'(p);
     always_ff @(posedge clk_i) begin
       if (we0 || we1)
-        ram_q[{IndexW'(fl_brick_q), we0 ? word0 : word1}] <= we0 ? sd_rdata_i[7:0] : sd_rdata_i[15:8];
-      rd_q <= ram_q[{IndexW'(slot_brick_q[p]), slot_word_q[p]}];
+        ram_q[{line_of(fl_brick_q), we0 ? word0 : word1}] <= we0 ? sd_rdata_i[7:0] : sd_rdata_i[15:8];
+      rd_q <= ram_q[{line_of(slot_brick_q[p]), slot_word_q[p]}];
     end
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) rsp_valid_o[p] <= 1'b0;

@@ -56,14 +56,15 @@ CacheStats run_cache(int lanes, uint32_t seed, int requests_per_bank) {
   };
   // The lanes walk through bricks together (as rays of a bundle do): a current brick that
   // changes every 256 requests per bank; requests mostly from it, some from its neighbour, some from the
-  // brick 16 on (the same line: evictions under the banks' feet), a few from anywhere.
+  // brick cur ^ 0x11 (the same line under the cache's XOR-folded 4-bit index: evictions under
+  // the banks' feet), a few from anywhere.
   int cur = 0;
   uint64_t issued_all = 0;
   auto pick = [&]() {
     const double u = uni(rng);
     if (u < 0.9) return cur;
     if (u < 0.995) return cur ^ 1;
-    if (u < 0.998) return (cur + 16) % bricks;
+    if (u < 0.998) return cur ^ 0x11;
     return int(rng() % unsigned(bricks));
   };
 
@@ -223,7 +224,7 @@ TEST_CASE("brick_cache: filled through tvr_sdram_ctrl from the data-sheet SDRAM 
       if (run && !b.valid && b.issued < per_bank && uni(rng) < 0.7) {
         b.valid = true;
         const double u = uni(rng);
-        b.brick = u < 0.9 ? cur : u < 0.995 ? (cur ^ 1) : u < 0.998 ? (cur + 16) % kBricks : int(rng() % kBricks);
+        b.brick = u < 0.9 ? cur : u < 0.995 ? (cur ^ 1) : u < 0.998 ? (cur ^ 0x11) : int(rng() % kBricks);
         b.word = int(rng() % 128u);
       }
       set_bits(m->req_valid_i, p, 1, b.valid);

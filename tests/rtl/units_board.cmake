@@ -56,6 +56,34 @@ if(_board_sim AND TARGET tvr_ref)
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
     VERILATOR_ARGS -Wall --assert -GLanes=4 -GMaxBpW=64 -GMaxBpH=64 -GVolDepth=2048 -GClksPerBit=4
     OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+  # tvr-sim-ulx3s: the ULX3S system whole (tvr_board_sdram_system: core, SDRAM through the
+  # brick cache, frame buffer, DVI) at the bitstream's parameters but the UART's clocks per
+  # bit (7: 2.98 Mbaud at 20.833 MHz, as the bitstream), driven by scripts/tvr_host.py.
+  set(TVR_ULX3S_FB 256)
+  add_executable(tvr-sim-ulx3s ${CMAKE_SOURCE_DIR}/tb/tvr_sim_ulx3s.cpp)
+  target_include_directories(tvr-sim-ulx3s PRIVATE ${CMAKE_SOURCE_DIR}/tb)
+  target_link_libraries(tvr-sim-ulx3s PRIVATE tvr_ref tvr_warnings)
+  target_compile_definitions(tvr-sim-ulx3s PRIVATE TVR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             TVR_ULX3S_CLKS_PER_BIT=7 TVR_ULX3S_FB=${TVR_ULX3S_FB})
+  target_compile_options(tvr-sim-ulx3s PRIVATE -Wno-unused-parameter)
+  verilate(tvr-sim-ulx3s PREFIX Vboard_ulx3s TOP_MODULE tvr_board_sdram_system
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/tvr.vlt ${_board_core_sources} ${_board_sources}
+    VERILATOR_ARGS -Wall --assert -GLanes=4 -GMaxBpW=256 -GMaxBpH=256 -GFbW=${TVR_ULX3S_FB}
+                   -GFbH=${TVR_ULX3S_FB} -GClksPerBit=7 -GClkPeriodPs=48000
+    OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+
+  # One short frame of the whole board each way: the sphere loaded over the UART (first hit +
+  # Phong), and the engine CT downsampled by 4 in the SDRAM model (composite + Phong: 2 000
+  # brick fetches through the 32-line cache, 116 ms of SDRAM time with its refreshes).
+  add_test(NAME rtl/ulx3s/sphere_uart_firsthit_phong
+           COMMAND tvr-sim-ulx3s render --phantom sphere:16 --viewport 32x32 --shading phong
+                   --out ${CMAKE_BINARY_DIR}/tests/ulx3s-sphere.png)
+  add_test(NAME rtl/ulx3s/engine4_sdram_composite_phong
+           COMMAND tvr-sim-ulx3s render ${TVR_DATA_DIR}/engine.256x256x110 --downsample 4 --viewport 64x64
+                   --mode composite --tf ct-bone --shading phong --preload
+                   --out ${CMAKE_BINARY_DIR}/tests/ulx3s-engine4.png)
+  set_tests_properties(rtl/ulx3s/sphere_uart_firsthit_phong rtl/ulx3s/engine4_sdram_composite_phong PROPERTIES TIMEOUT 900 LABELS rtl)
+
   # The iCEBreaker build of the board (rtl/board/tvr_board_icebreaker.sv's parameters, the
   # UART at 4 clocks per bit): tvr_icebreaker_tests, test_uart_bridge.cpp with
   # TVR_BOARD_ICEBREAKER, renders the real CT downsampled to fit.

@@ -79,5 +79,8 @@ std::vector<double> parse_reals(const std::string& flag, const std::string& text
 Volume load_source(const CliOptions& options);
 // The frame configuration of the command (make_frame_config or make_slice_config).
 FrameConfig make_config(const CliOptions& options, const Volume& volume);
+// The view of frame n of a turntable (tvr --frames, --azimuth-step): the azimuth advanced by
+// n steps of step_deg, about the --vup axis (or in the --angles' azimuth).
+View turntable_view(const CliOptions& options, double step_deg, int n);
 
 }  // namespace tvr

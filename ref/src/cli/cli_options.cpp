@@ -3,6 +3,7 @@
 #include "tvr/cli_options.h"
 
 #include <cerrno>
+#include <glm/gtc/matrix_transform.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -462,6 +463,19 @@ Volume load_source(const CliOptions& o) {
 FrameConfig make_config(const CliOptions& o, const Volume& vol) {
   if (o.command == "slice") return make_slice_config(vol, o.slice, o.render.lanes);
   return make_frame_config(vol, o.view, o.render);
+}
+
+View turntable_view(const CliOptions& o, double step, int n) {
+  View v = o.view;
+  if (n == 0 || step == 0) return v;
+  if (o.angles) {
+    view_from_angles((*o.angles)[0] + step * n, (*o.angles)[1], v, o.angles_axis);
+    return v;
+  }
+  const glm::dmat3 r = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(step * n), glm::normalize(o.view.vup)));
+  v.vpn = r * v.vpn;
+  v.vup = r * v.vup;
+  return v;
 }
 
 }  // namespace tvr
