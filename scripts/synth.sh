@@ -30,6 +30,8 @@ run() {
 run "$ROOT/scripts/synth_ice40.sh" --device up5k --lanes 1 --maxbp 32 --voldepth 32768 --freq 30
 run "$ROOT/scripts/synth_ice40.sh" --device hx8k --lanes 1 --maxbp 32 --voldepth 4096
 run "$ROOT/scripts/synth_ecp5.sh" --lanes 4 --maxbp 128 --voldepth 16384 --freq 100
+# The ULX3S DVI system (volume in SDRAM, frame buffer, DVI): tvr_board_ulx3s_dvi.bit
+run "$ROOT/scripts/synth_ecp5.sh" --system dvi --lanes 4 --maxbp 128 --fb 128 --freq 20.833
 if [ "${SYN_QUICK:-0}" != 1 ]; then
   run "$ROOT/scripts/synth_ecp5.sh" --lanes 8 --maxbp 128 --voldepth 8192 --freq 100
 fi

@@ -52,10 +52,8 @@ module tvr_brick_cache #(
 
   // The line of a brick: its number's IndexW-bit pieces XORed.
   function automatic logic [IndexW-1:0] line_of(input logic [BrickW-1:0] brick);
-    logic [IndexW-1:0] l;
-    l = '0;
-    for (int i = 0; i < BrickW; i = i + IndexW) l = l ^ IndexW'(brick >> i);
-    return l;
+    line_of = '0;
+    for (int i = 0; i < BrickW; i = i + IndexW) line_of = line_of ^ IndexW'(brick >> i);
   endfunction
 
   // ---- tags ----
