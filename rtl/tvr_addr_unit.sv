@@ -10,7 +10,8 @@
 //   both are tvr_fifo_ram (block RAM, registered heads), so MaxOutstanding can cover a long
 //   memory latency (MaxOutstanding >= latency + 3 keeps one beat per cycle).
 //   out: the head beat with voxels (0 for lanes not in the mask) once all its voxels are in.
-//   Throughput one beat per cycle; latency 1 cycle + memory latency. Mirrors tvr::AddrUnit.
+//   Throughput one beat per cycle; latency 3 cycles + memory latency (two address stages, no
+//   path from a beat to a memory port without a register). Mirrors tvr::AddrUnit.
 module tvr_addr_unit #(
   parameter int unsigned Lanes          = 4,
   parameter int unsigned MemAddrW       = 24,
@@ -60,16 +61,16 @@ module tvr_addr_unit #(
   endfunction
 
   // ---------------------------------------------------------------- addresses
+  // Two register stages between the beat and the memory ports, each a valid/ready register
+  // that passes one beat per cycle: a1 holds lane 0's strided products SY*y and SZ*z (one
+  // multiplier each), the lanes' x words and offsets; a2 holds each bank's word address.
   logic [8:0]          x_l [Lanes];
   logic [MemAddrW-1:0] y_c, z_c;     // lane 0's y, z (may be negative: modulo 2^MemAddrW)
-  logic [MemAddrW-1:0] word_l [Lanes];
+  logic [MemAddrW-1:0] lane_stride;
   logic [BankW-1:0]    bank0;
-  logic                is_sample;
-  assign is_sample = (in_beat_i.kind == tvr_pkg::BeatSample);
 
   always_comb begin
-    logic [8:0] a_l, b_c, k_c, x_word;
-    logic [MemAddrW-1:0] yz_word, lane_stride;
+    logic [8:0] a_l, b_c, k_c;
     b_c = in_beat_i.b;
     k_c = in_beat_i.k;
     // x, y, z of lane 0; lanes differ along a only
@@ -95,38 +96,84 @@ module tvr_addr_unit #(
     end
     // the coordinate that carries a moves with the lane: y (k_axis 0) or z (k_axis 1)
     bank0 = mod_lanes(BankW'(x_l[0]) + BankW'(y_c) + BankW'(z_c));
-    yz_word = MemAddrW'(cfg_i.stride_y) * y_c + MemAddrW'(cfg_i.stride_z) * z_c;
     // a runs along x (scan, k_axis 2), y (k_axis 0) or z (k_axis 1)
     if (xyz_i || cfg_i.k_axis == 2'd2) lane_stride = '0;
     else if (cfg_i.k_axis == 2'd0)     lane_stride = MemAddrW'(cfg_i.stride_y);
     else                               lane_stride = MemAddrW'(cfg_i.stride_z);
-    for (int unsigned l = 0; l < Lanes; l++) begin
-      x_word = x_l[l] >> LanesLog2;
-      word_l[l] = MemAddrW'(x_word) + yz_word + MemAddrW'(l) * lane_stride;
+  end
+
+  // a1: products, x words and lane offsets
+  logic                a1_valid_q, a1_ready;
+  tvr_pkg::ray_beat_t  a1_beat_q;
+  logic [Lanes-1:0]    a1_mask_q, a1_alive_q;
+  logic [BankW-1:0]    a1_bank0_q;
+  logic [MemAddrW-1:0] a1_py_q, a1_pz_q;
+  logic [MemAddrW-1:0] a1_off_q [Lanes];   // x >> log2 P + l * lane stride
+  assign in_ready_o = !a1_valid_q || a1_ready;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) a1_valid_q <= 1'b0;
+    else if (in_ready_o) a1_valid_q <= in_valid_i;
+  end
+  always_ff @(posedge clk_i) begin
+    if (in_valid_i && in_ready_o) begin
+      a1_beat_q  <= in_beat_i;
+      a1_mask_q  <= in_mask_i;
+      a1_alive_q <= in_alive_i;
+      a1_bank0_q <= bank0;
+      a1_py_q    <= MemAddrW'(cfg_i.stride_y) * y_c;
+      a1_pz_q    <= MemAddrW'(cfg_i.stride_z) * z_c;
+      for (int unsigned l = 0; l < Lanes; l++)
+        a1_off_q[l] <= MemAddrW'(9'(x_l[l] >> LanesLog2)) + MemAddrW'(l) * lane_stride;
+    end
+  end
+
+  // a2: each bank's word address and whether the beat needs that bank
+  logic                a2_valid_q, a2_ready;
+  tvr_pkg::ray_beat_t  a2_beat_q;
+  logic [Lanes-1:0]    a2_mask_q, a2_alive_q, a2_needed_q;
+  logic [BankW-1:0]    a2_bank0_q;
+  logic [MemAddrW-1:0] a2_addr_q [Lanes];
+  assign a1_ready = !a2_valid_q || a2_ready;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) a2_valid_q <= 1'b0;
+    else if (a1_ready) a2_valid_q <= a1_valid_q;
+  end
+  always_ff @(posedge clk_i) begin
+    if (a1_valid_q && a1_ready) begin
+      a2_beat_q  <= a1_beat_q;
+      a2_mask_q  <= a1_mask_q;
+      a2_alive_q <= a1_alive_q;
+      a2_bank0_q <= a1_bank0_q;
+      for (int unsigned p = 0; p < Lanes; p++) begin
+        logic [BankW-1:0] lane;
+        lane = mod_lanes(BankW'(p) - a1_bank0_q);
+        a2_addr_q[p]   <= a1_py_q + a1_pz_q + a1_off_q[lane];
+        a2_needed_q[p] <= a1_beat_q.kind == tvr_pkg::BeatSample && a1_mask_q[lane];
+      end
     end
   end
 
   // ---------------------------------------------------------------- requests
+  // From a2: each bank request goes out as soon as that bank is ready and has a credit.
   logic [CreditW-1:0] credit_q [Lanes];
-  logic [Lanes-1:0]   sent_q, needed, credit_ok, fire, rsp_pop;
+  logic [Lanes-1:0]   sent_q, credit_ok, fire, rsp_pop;
   logic               meta_ready, accept;
 
   always_comb begin
     for (int unsigned p = 0; p < Lanes; p++) begin
-      logic [BankW-1:0] lane;
-      lane = mod_lanes(BankW'(p) - bank0);
-      needed[p]    = is_sample && in_mask_i[lane];
       credit_ok[p] = credit_q[p] < MaxCredit;
-      mc_req_valid_o[p] = in_valid_i && needed[p] && !sent_q[p] && credit_ok[p] && meta_ready;
-      mc_req_addr_o[p*MemAddrW +: MemAddrW] = word_l[lane];
+      mc_req_valid_o[p] = a2_valid_q && a2_needed_q[p] && !sent_q[p] && credit_ok[p] && meta_ready;
+      mc_req_addr_o[p*MemAddrW +: MemAddrW] = a2_addr_q[p];
       fire[p] = mc_req_valid_o[p] && mc_req_ready_i[p];
     end
-    in_ready_o = meta_ready;
+    a2_ready = meta_ready;
     for (int unsigned p = 0; p < Lanes; p++) begin
-      if (needed[p] && !sent_q[p] && !(credit_ok[p] && mc_req_ready_i[p])) in_ready_o = 1'b0;
+      if (a2_needed_q[p] && !sent_q[p] && !(credit_ok[p] && mc_req_ready_i[p])) a2_ready = 1'b0;
     end
   end
-  assign accept = in_valid_i && in_ready_o;
+  assign accept = a2_valid_q && a2_ready;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -152,7 +199,7 @@ module tvr_addr_unit #(
     .clk_i, .rst_ni, .clear_i (1'b0),
     .in_valid_i  (accept),
     .in_ready_o  (meta_ready),
-    .in_data_i   ({in_beat_i, in_mask_i, in_alive_i, bank0}),
+    .in_data_i   ({a2_beat_q, a2_mask_q, a2_alive_q, a2_bank0_q}),
     .out_valid_o (meta_valid),
     .out_ready_i (out_fire),
     .out_data_o  (meta_head),
@@ -205,7 +252,7 @@ module tvr_addr_unit #(
     evt_samples_o = '0;
     for (int unsigned p = 0; p < Lanes; p++) evt_samples_o = evt_samples_o + $bits(evt_samples_o)'(fire[p]);
   end
-  assign evt_stall_req_o = in_valid_i && !in_ready_o;
+  assign evt_stall_req_o = a2_valid_q && !a2_ready;
   assign evt_stall_rsp_o = meta_valid && head_sample && !have_all;
 
   // The credits keep a response FIFO from filling: a response that finds it full is a fault.

@@ -2,8 +2,8 @@
 //   firsthit, average, mip, minip, composite (front to back, early termination), fed in order
 //   of s with SAMPLE and LEAP beats from tvr_addr_unit. Each lane has its own copy of the TF
 //   (256 x 32, written from the TF LUT writes, read synchronously: block RAM).
-//   Input stage: the beat, masks and voxels are registered while the TF entries are read;
-//   the lane update then uses the registered entries (composite: A and done at once, the
+//   Input stages: the beat, masks and voxels are registered while the TF entries are read,
+//   then again with the entries; the lane update then uses the registered entries (composite: A and done at once, the
 //   colour term (w * q(c)) >> 8 one cycle later from the registered w). An END beat moves the
 //   lane state into an output bank and clears the lanes; the bank serialises the alive lanes
 //   (0 .. live-1), one per cycle, into the pixel pipeline while the next bundle composites:
@@ -14,7 +14,7 @@
 //   while the output stalls.
 //   Throughput: one beat per cycle; END waits only while the bank still has pixels to send.
 //   fb_*: lane state of bundle number fb_bundle_o for tvr_leap_traverser (it follows the beats
-//   accepted at in_* by two cycles; ref/README.md section 5 allows stale feedback).
+//   accepted at in_* by three cycles; ref/README.md section 5 allows stale feedback).
 //   frame_done_o pulses the cycle after the frame's last pixel is accepted at bp_*.
 //   MaxDimLog2 sizes the lane state and the pixel pipeline (steps, coordinates, counts);
 //   HasHitPos = 0 (a build without shading) keeps no hit position: hit_a/b/k read 0.
@@ -72,12 +72,18 @@ module tvr_compositor #(
 
   logic [Lanes*LaneW-1:0] lane_q, lane_d;
   logic [Lanes*LaneW-1:0] lane_cur;    // lane_q with the pending composite colour added
-  logic [Lanes*32-1:0]    tf_e;        // each lane's TF entry at its voxel
+  logic [Lanes*32-1:0]    tf_e;        // each lane's TF entry at s0's voxel (registered)
   logic [BundleW-1:0]     bundle_q;
 
-  // ---------------------------------------------------------------- input stage
-  // Holds one beat while its TF entries are read; the lane update takes it unless it is an
-  // END and the output bank is still busy.
+  // ---------------------------------------------------------------- input stages
+  // r holds one beat while its TF entries are read (block RAM, registered read); s0 holds it
+  // with the entries registered again (the RAM's slow output stays off the lane update), and
+  // the lane update takes it unless it is an END and the output bank is still busy.
+  logic                  r_valid_q, r_ready, r_fire;
+  tvr_pkg::ray_beat_t    r_beat_q;
+  logic [Lanes-1:0]      r_mask_q, r_alive_q;
+  logic [Lanes*8-1:0]    r_voxels_q;
+  logic [Lanes*32-1:0]   tf_rd;       // each lane's TF entry at r's voxel
   logic                  s0_valid_q;
   tvr_pkg::ray_beat_t    s0_beat_q;
   logic [Lanes-1:0]      s0_mask_q, s0_alive_q;
@@ -87,26 +93,41 @@ module tvr_compositor #(
   assign is_leap   = s0_beat_q.kind == tvr_pkg::BeatLeap;
   assign is_end    = s0_beat_q.kind == tvr_pkg::BeatEnd;
 
-  logic out_busy_q, in_fire, s0_fire;
+  logic out_busy_q, in_fire, s0_fire, s0_ready;
   assign s0_fire    = s0_valid_q && !(is_end && out_busy_q);
-  assign in_ready_o = !s0_valid_q || s0_fire;
+  assign s0_ready   = !s0_valid_q || s0_fire;
+  assign r_ready    = !r_valid_q || s0_ready;
+  assign r_fire     = r_valid_q && s0_ready;
+  assign in_ready_o = r_ready;
   assign in_fire    = in_valid_i && in_ready_o;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) s0_valid_q <= 1'b0;
-    else if (in_ready_o) s0_valid_q <= in_valid_i;
+    if (!rst_ni) begin
+      r_valid_q  <= 1'b0;
+      s0_valid_q <= 1'b0;
+    end else begin
+      if (r_ready) r_valid_q <= in_valid_i;
+      if (s0_ready) s0_valid_q <= r_valid_q;
+    end
   end
   always_ff @(posedge clk_i) begin
     if (in_fire) begin
-      s0_beat_q   <= in_beat_i;
-      s0_mask_q   <= in_mask_i;
-      s0_alive_q  <= in_alive_i;
-      s0_voxels_q <= in_voxels_i;
+      r_beat_q   <= in_beat_i;
+      r_mask_q   <= in_mask_i;
+      r_alive_q  <= in_alive_i;
+      r_voxels_q <= in_voxels_i;
+    end
+    if (r_fire) begin
+      s0_beat_q   <= r_beat_q;
+      s0_mask_q   <= r_mask_q;
+      s0_alive_q  <= r_alive_q;
+      s0_voxels_q <= r_voxels_q;
+      tf_e        <= tf_rd;
     end
   end
 
   // ---------------------------------------------------------------- TF copies
-  // Registered read with enable in_fire: the entry stays with its beat while the stage holds.
+  // Registered read with enable in_fire: the entry stays with its beat while r holds.
   logic tf_we;
   assign tf_we = lut_wr_i.we && lut_wr_i.sel == tvr_pkg::LutTf && lut_wr_i.idx[9:8] == 2'd0;
   if (HasComposite) begin : g_tf_copies
@@ -119,10 +140,10 @@ module tvr_compositor #(
       always_ff @(posedge clk_i) begin
         if (in_fire) tf_rd_q <= tf_q[in_voxels_i[l*8 +: 8]];
       end
-      assign tf_e[l*32 +: 32] = tf_rd_q;
+      assign tf_rd[l*32 +: 32] = tf_rd_q;
     end
   end else begin : g_no_tf
-    assign tf_e = '0;
+    assign tf_rd = '0;
     logic unused_tf_we;
     assign unused_tf_we = tf_we;
   end
