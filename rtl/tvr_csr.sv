@@ -110,7 +110,7 @@ module tvr_csr #(
       tvr_pkg::RegLightA, tvr_pkg::RegLightB, tvr_pkg::RegLightK,
       tvr_pkg::RegViewA, tvr_pkg::RegViewB, tvr_pkg::RegViewK:
                              reg_mask = 32'h0000_FFFF;
-      tvr_pkg::RegMode:      reg_mask = 32'h000F_F1F7;
+      tvr_pkg::RegMode:      reg_mask = 32'h000F_F3F7;
       tvr_pkg::RegThreshold: reg_mask = 32'h0000_00FF;
       tvr_pkg::RegOpacity:   reg_mask = 32'h0001_FFFF;
       tvr_pkg::RegNScale, tvr_pkg::RegGScale, tvr_pkg::RegKaKdKs:
@@ -380,7 +380,7 @@ module tvr_csr #(
   logic unused_slots;
   assign unused_slots = ^regs_q;
   logic unused_reserved;
-  assign unused_reserved = ^{r_axes[3:2], r_mode[11:9], r_mode[3], r_n_scale[19], r_n_scale[9],
+  assign unused_reserved = ^{r_axes[3:2], r_mode[11:10], r_mode[3], r_n_scale[19], r_n_scale[9],
                              r_g_scale[19], r_g_scale[9], r_ka_kd_ks[19], r_ka_kd_ks[9]};
 
   always_comb begin
@@ -409,6 +409,8 @@ module tvr_csr #(
     cfg_o.leap          = HasLeap && r_mode[4];
     cfg_o.shade         = r_mode[5];
     cfg_o.gradient      = r_mode[6];
+    cfg_o.polygon_mean  = !r_mode[6] && r_mode[9];
+    cfg_o.sobel         = r_mode[6] && r_mode[9];
     cfg_o.bilinear      = HasBilinear && r_mode[7];
     cfg_o.trilinear     = r_mode[8];
     cfg_o.smooth_k      = r_mode[15:12];

@@ -129,7 +129,10 @@ package tvr_pkg;
     logic signed [15:0] i0, j0;
     logic [15:0] bp_w, bp_h;
     logic [2:0]  mode;
-    logic        leap, shade, gradient, bilinear, trilinear;
+    logic        leap, shade;
+    logic        gradient;                // normals from the volume (gradient or sobel), else from the base plane
+    logic        polygon_mean, sobel;     // polygon: the mean of unit polygon normals; gradient: the 3x3x3 Sobel operator
+    logic        bilinear, trilinear;
     logic [3:0]  smooth_k;
     logic [3:0]  max_jump;
     logic [7:0]  threshold;

@@ -1,15 +1,21 @@
-// tvr_shade_gradient: the central-difference gradient of each hit pixel's voxel
-//   (ref/README.md section 8, "Gradient normal"). Part of tvr::Shade::normals (ref/src/model/shade.cpp).
+// tvr_shade_gradient: the gradient of each hit pixel's voxel from the volume, central
+//   differences or the 3x3x3 Sobel operator (ref/README.md section 8, "Gradient normal",
+//   "Sobel normal"). Part of tvr::Shade::normals (ref/src/model/shade.cpp).
 //   in : base-plane pixels, raster order, valid/ready
 //   out: the pixel, N = (-g_a * sc'_a, -g_b * sc'_b, -g_k * sc'_k) (0 without a hit), whether
 //        N = 0 and whether the pixel has a hit; valid/ready, in order
-//   Issue: a hit pixel's 6 taps (a-1, a+1, b-1, b+1, k-1, k+1) go to the memory banks one per
-//   cycle (a tap outside the volume reads 0 without a request); then the pixel waits in a
-//   FIFO (PixDepth) with its taps' banks. Collect: the head pixel's 6 values, one per cycle, from
-//   per-bank response FIFOs in request order; then N. About 7 cycles per hit pixel, 1 per
-//   pixel without a hit; memory latency is hidden while PixDepth pixels cover it. A bank takes
-//   a request only while fewer than MaxOutstanding of its responses are unconsumed, so the
-//   response FIFOs never overflow.
+//   Taps: t = 0..26 is the offset (t % 3 - 1, t / 3 % 3 - 1, t / 9 - 1) along (a, b, k);
+//   gradient reads the 6 on the axes, sobel the 26 around the centre. A tap's bank is
+//   (x + y + z) mod P, the centre's bank plus the tap's class (o_a + o_b + o_k) mod P, so in
+//   one pixel every class has its own bank. Issue: each cycle every class sends its next tap
+//   to its bank (a tap outside the volume reads 0 without a request); when all are out the
+//   pixel waits in a FIFO (PixDepth) with the taps it read. Collect: every class takes its
+//   next value from its bank's response FIFO (in request order) and adds it times the tap's
+//   weights (0, +-1, +-2, +-4: shifts) to g. Cycles per hit pixel: 1 + the largest class,
+//   gradient 7 (P = 1, 2) or 4 (P = 4, 8), sobel 27 (P = 1), 15 (2), 8 (4), 7 (8), if memory
+//   keeps up; 1 per pixel without a hit; memory latency is hidden while PixDepth pixels cover
+//   it. A bank takes a request only while fewer than MaxOutstanding of its responses are
+//   unconsumed, so the response FIFOs never overflow.
 module tvr_shade_gradient #(
   parameter int unsigned Lanes = 4,
   parameter int unsigned MemAddrW = 24,
@@ -25,7 +31,7 @@ module tvr_shade_gradient #(
   output logic                      out_valid_o,
   input  logic                      out_ready_i,
   output tvr_pkg::bp_pixel_t        out_pixel_o,
-  output logic [3*20-1:0]           out_vec_o,    // {k, b, a}, signed 20 bits each
+  output logic [3*32-1:0]           out_vec_o,    // {k, b, a}, signed 32 bits each
   output logic                      out_zero_o,
   output logic                      out_hit_o,
   output logic [Lanes-1:0]          mc_req_valid_o,
@@ -35,24 +41,47 @@ module tvr_shade_gradient #(
   input  logic [Lanes*8-1:0]        mc_rsp_data_i,
   output logic                      fault_rsp_o   // a response found its bank's FIFO full
 );
+  localparam int unsigned Taps  = 27;
   localparam int unsigned LgP   = $clog2(Lanes);
   localparam int unsigned BankW = (Lanes > 1) ? LgP : 1;
+  localparam int unsigned TapW  = 5;
   localparam int unsigned OutW  = $clog2(MaxOutstanding + 1);
-  localparam int unsigned PixW  = tvr_pkg::BpPixelW + 6 + 6 * BankW;  // {pixel, read, banks}
+  localparam int unsigned PixW  = tvr_pkg::BpPixelW + Taps + BankW;  // {pixel, read, centre bank}
   localparam int unsigned CntW  = $clog2(PixDepth + 1);
+
+  // ---------------------------------------------------------------- taps of the mode, classes
+  logic [Taps-1:0] active;               // the mode's taps
+  logic [Taps-1:0] cls_mask [Lanes];     // the taps of class r
+  always_comb begin
+    for (int t = 0; t < Taps; t++) begin
+      active[t] = cfg_i.sobel ? (t != 13) : (t == 4 || t == 10 || t == 12 || t == 14 || t == 16 || t == 22);
+      for (int r = 0; r < Lanes; r++) cls_mask[r][t] = ((t % 3 + t / 3 % 3 + t / 9 + 5) % Lanes == r);
+    end
+  end
+
+  // Offset of tap t along a, b, k, signed 2 bits each.
+  logic signed [1:0] off_a [Taps], off_b [Taps], off_k [Taps];
+  always_comb begin
+    for (int t = 0; t < Taps; t++) begin
+      off_a[t] = 2'(t % 3) - 2'sd1;
+      off_b[t] = 2'(t / 3 % 3) - 2'sd1;
+      off_k[t] = 2'(t / 9) - 2'sd1;
+    end
+  end
 
   // ---------------------------------------------------------------- issue
   logic               busy_q;            // a hit pixel's taps are going out
-  logic [2:0]         t_q;               // tap: axis t/2 (a, b, k), t[0] = +1
+  logic [Taps-1:0]    pend_q;            // its taps not sent yet
+  logic [Taps-1:0]    read_q;            // its taps sent to memory (inside the volume)
   tvr_pkg::bp_pixel_t ip_q;
   logic signed [9:0]  hx_q, hy_q, hz_q;  // the hit voxel (x, y, z)
+  logic [BankW-1:0]   base_q;            // its bank
   logic [41:0]        ay_q, az_q;        // SY * y, SZ * z
-  logic [5:0]         read_q;
-  logic [BankW-1:0]   bank_q [6];
   logic               pf_push, pf_full, pf_valid, pf_pop;
   logic [PixW-1:0]    pf_in, pf_out;
   logic               in_hit;
   logic signed [9:0]  hx, hy, hz;
+  logic [9:0]         h_sum;
 
   assign in_hit     = (in_pixel_i.depth != 16'hFFFF);
   assign in_ready_o = !busy_q && !pf_full;
@@ -63,103 +92,111 @@ module tvr_shade_gradient #(
       default: begin hx = {1'b0, in_pixel_i.hit_a}; hy = {1'b0, in_pixel_i.hit_b}; hz = {1'b0, in_pixel_i.hit_k}; end
     endcase
   end
+  assign h_sum = {2'd0, hx[7:0]} + {2'd0, hy[7:0]} + {2'd0, hz[7:0]};
 
-  // The tap of this cycle: its volume axis (a = (k+1)%3, b = (k+2)%3, k), coordinates, bank
-  // (x+y+z) mod P and word address (x >> log2 P) + SY*y + SZ*z.
-  logic [1:0]        g_axis;
-  logic signed [9:0] tx, ty, tz;
-  logic              g_in, g_fire, g_last;
-  logic [9:0]        xyz_sum;
-  logic [BankW-1:0]  g_bank;
-  logic [41:0]       g_addr, ay_t, az_t;
-  always_comb begin
-    unique case (t_q[2:1])
-      2'd0:    g_axis = (cfg_i.k_axis == 2'd2) ? 2'd0 : cfg_i.k_axis + 2'd1;
-      2'd1:    g_axis = (cfg_i.k_axis == 2'd0) ? 2'd2 : cfg_i.k_axis - 2'd1;
-      default: g_axis = cfg_i.k_axis;
-    endcase
-    tx   = hx_q;
-    ty   = hy_q;
-    tz   = hz_q;
-    ay_t = ay_q;
-    az_t = az_q;
-    unique case (g_axis)
-      2'd0:    tx = t_q[0] ? hx_q + 10'sd1 : hx_q - 10'sd1;
-      2'd1: begin
-        ty   = t_q[0] ? hy_q + 10'sd1 : hy_q - 10'sd1;
-        ay_t = t_q[0] ? ay_q + 42'(cfg_i.stride_y) : ay_q - 42'(cfg_i.stride_y);
-      end
-      default: begin
-        tz   = t_q[0] ? hz_q + 10'sd1 : hz_q - 10'sd1;
-        az_t = t_q[0] ? az_q + 42'(cfg_i.stride_z) : az_q - 42'(cfg_i.stride_z);
-      end
-    endcase
-  end
-  assign g_in = (tx >= 0) && (tx <= $signed({2'd0, cfg_i.nx_m1})) && (ty >= 0) &&
-                (ty <= $signed({2'd0, cfg_i.ny_m1})) && (tz >= 0) && (tz <= $signed({2'd0, cfg_i.nz_m1}));
-  assign xyz_sum = {2'd0, tx[7:0]} + {2'd0, ty[7:0]} + {2'd0, tz[7:0]};
-  assign g_bank  = (Lanes > 1) ? xyz_sum[BankW-1:0] : '0;
-  assign g_addr  = (42'(tx[7:0]) >> LgP) + ay_t + az_t;
-
+  // Per class r: its next tap, the tap's voxel (x, y, z) through the axis permutation, whether
+  // it is inside, its bank and word address (x >> log2 P) + SY*y + SZ*z.
+  logic [TapW-1:0]    i_tap [Lanes];
+  logic [Lanes-1:0]   i_have, i_in, i_fire;
+  logic [BankW-1:0]   i_bank [Lanes];
+  logic [41:0]        i_addr [Lanes];
+  logic [Taps-1:0]    i_sent;
+  logic signed [1:0]  ox, oy, oz;
+  logic signed [9:0]  tx, ty, tz;
+  logic [41:0]        ay_t, az_t;
+  logic [Lanes-1:0]   room;
   logic [OutW-1:0]    outst_q [Lanes];
-  logic [Lanes-1:0]   room, rsp_pop, rsp_valid;
-  logic [Lanes*8-1:0] rsp_data;
   always_comb begin
     for (int b = 0; b < Lanes; b++) room[b] = (32'(outst_q[b]) < MaxOutstanding);
   end
-  assign g_fire = busy_q && (!g_in || (mc_req_ready_i[g_bank] && room[g_bank]));
-  assign g_last = (t_q == 3'd5);
+  always_comb begin
+    i_sent = '0;
+    ox = '0;
+    oy = '0;
+    oz = '0;
+    tx = '0;
+    ty = '0;
+    tz = '0;
+    ay_t = '0;
+    az_t = '0;
+    for (int r = 0; r < Lanes; r++) begin
+      i_tap[r]  = '0;
+      i_have[r] = 1'b0;
+      for (int t = Taps - 1; t >= 0; t--)
+        if (pend_q[t] && cls_mask[r][t]) begin
+          i_tap[r]  = TapW'(t);
+          i_have[r] = 1'b1;
+        end
+      unique case (cfg_i.k_axis)
+        2'd0:    begin ox = off_k[i_tap[r]]; oy = off_a[i_tap[r]]; oz = off_b[i_tap[r]]; end
+        2'd1:    begin ox = off_b[i_tap[r]]; oy = off_k[i_tap[r]]; oz = off_a[i_tap[r]]; end
+        default: begin ox = off_a[i_tap[r]]; oy = off_b[i_tap[r]]; oz = off_k[i_tap[r]]; end
+      endcase
+      tx = hx_q + 10'(ox);
+      ty = hy_q + 10'(oy);
+      tz = hz_q + 10'(oz);
+      ay_t = (oy == 2'sd0) ? ay_q : (oy == 2'sd1) ? ay_q + 42'(cfg_i.stride_y) : ay_q - 42'(cfg_i.stride_y);
+      az_t = (oz == 2'sd0) ? az_q : (oz == 2'sd1) ? az_q + 42'(cfg_i.stride_z) : az_q - 42'(cfg_i.stride_z);
+      i_in[r]   = (tx >= 0) && (tx <= $signed({2'd0, cfg_i.nx_m1})) && (ty >= 0) &&
+                  (ty <= $signed({2'd0, cfg_i.ny_m1})) && (tz >= 0) && (tz <= $signed({2'd0, cfg_i.nz_m1}));
+      i_bank[r] = BankW'(base_q + BankW'(r));
+      i_addr[r] = (42'(tx[7:0]) >> LgP) + ay_t + az_t;
+      i_fire[r] = busy_q && i_have[r] && (!i_in[r] || (mc_req_ready_i[i_bank[r]] && room[i_bank[r]]));
+      if (i_fire[r]) i_sent[i_tap[r]] = 1'b1;
+    end
+  end
+  // Bank b serves class (b - centre bank) mod P.
+  logic [BankW-1:0] b_cls [Lanes];
   always_comb begin
     for (int b = 0; b < Lanes; b++) begin
-      mc_req_valid_o[b] = busy_q && g_in && room[b] && (g_bank == BankW'(b));
-      mc_req_addr_o[b*MemAddrW +: MemAddrW] = g_addr[MemAddrW-1:0];
+      b_cls[b] = (Lanes > 1) ? BankW'(BankW'(b) - base_q) : '0;
+      mc_req_valid_o[b] = busy_q && i_have[b_cls[b]] && i_in[b_cls[b]] && room[b];
+      mc_req_addr_o[b*MemAddrW +: MemAddrW] = i_addr[b_cls[b]][MemAddrW-1:0];
     end
   end
 
-  // A pixel without a hit goes to the FIFO at once; a hit pixel after its last tap.
+  // A pixel without a hit goes to the FIFO at once; a hit pixel with its last taps.
+  logic [Taps-1:0] read_now;
+  logic            i_last;
   always_comb begin
-    pf_push = g_fire && g_last;
-    pf_in[PixW-1 -: tvr_pkg::BpPixelW] = ip_q;
-    pf_in[6*BankW +: 6] = read_q;
-    for (int t = 0; t < 6; t++) pf_in[t*BankW +: BankW] = bank_q[t];
-    pf_in[5*BankW +: BankW] = g_bank;    // the last tap's, registered only now
-    pf_in[6*BankW + 5]      = g_in;
+    read_now = read_q;
+    for (int r = 0; r < Lanes; r++) if (i_fire[r] && i_in[r]) read_now[i_tap[r]] = 1'b1;
+    i_last  = busy_q && ((pend_q & ~i_sent) == '0);
+    pf_push = i_last;
+    pf_in   = {ip_q, read_now, base_q};
     if (in_valid_i && in_ready_o && !in_hit) begin
       pf_push = 1'b1;
-      pf_in[PixW-1 -: tvr_pkg::BpPixelW] = in_pixel_i;
-      pf_in[6*BankW +: 6] = 6'd0;
+      pf_in   = {in_pixel_i, {Taps{1'b0}}, BankW'(0)};
     end
   end
 
+  logic [Lanes-1:0] rsp_pop, rsp_valid;
+  logic [Lanes*8-1:0] rsp_data;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       busy_q <= 1'b0;
-      t_q    <= '0;
       for (int b = 0; b < Lanes; b++) outst_q[b] <= '0;
     end else begin
-      if (in_valid_i && in_ready_o && in_hit) begin
-        busy_q <= 1'b1;
-        t_q    <= '0;
-      end else if (g_fire) begin
-        t_q <= t_q + 3'd1;
-        if (g_last) busy_q <= 1'b0;
-      end
+      if (in_valid_i && in_ready_o && in_hit) busy_q <= 1'b1;
+      else if (i_last) busy_q <= 1'b0;
       for (int b = 0; b < Lanes; b++)
         outst_q[b] <= outst_q[b] + OutW'(mc_req_valid_o[b] && mc_req_ready_i[b]) - OutW'(rsp_pop[b]);
     end
   end
   always_ff @(posedge clk_i) begin
     if (in_valid_i && in_ready_o) begin
-      ip_q <= in_pixel_i;
-      hx_q <= hx;
-      hy_q <= hy;
-      hz_q <= hz;
-      ay_q <= 42'(cfg_i.stride_y) * 42'(hy[8:0]);
-      az_q <= 42'(cfg_i.stride_z) * 42'(hz[8:0]);
-    end
-    if (g_fire) begin
-      read_q[t_q]  <= g_in;
-      bank_q[t_q]  <= g_bank;
+      ip_q   <= in_pixel_i;
+      hx_q   <= hx;
+      hy_q   <= hy;
+      hz_q   <= hz;
+      base_q <= (Lanes > 1) ? h_sum[BankW-1:0] : '0;
+      ay_q   <= 42'(cfg_i.stride_y) * 42'(hy[8:0]);
+      az_q   <= 42'(cfg_i.stride_z) * 42'(hz[8:0]);
+      pend_q <= active;
+      read_q <= '0;
+    end else begin
+      pend_q <= pend_q & ~i_sent;
+      read_q <= read_now;
     end
   end
 
@@ -184,56 +221,96 @@ module tvr_shade_gradient #(
   end
 
   // ---------------------------------------------------------------- collect
+  // Every class takes its next tap's value (0 for a tap outside the volume) and adds it times
+  // the tap's weights: gradient o_c, sobel o_c (2 - o_u^2)(2 - o_w^2).
   tvr_pkg::bp_pixel_t hp;
-  logic [5:0]         h_read;
-  logic [BankW-1:0]   c_bank;
-  logic [2:0]         ct_q;              // tap being collected; 6: all in
-  logic [2:0]         ctc;               // ct_q as an index (0 when all in)
-  logic [7:0]         val_q [6];
-  logic               h_hit, collecting, c_have, out_load;
+  logic [Taps-1:0]    h_read, coll_q, c_left, c_took;
+  logic [BankW-1:0]   h_base;
+  logic               h_hit, h_done, out_load;
+  logic [TapW-1:0]    c_tap [Lanes];
+  logic [Lanes-1:0]   c_have, c_ok;
+  logic [BankW-1:0]   c_bank [Lanes];
+  logic [7:0]         c_val [Lanes];
+  logic signed [12:0] acc_q [3];
+  logic signed [12:0] acc_add [3];
+  logic signed [1:0]  co [3];            // the tap's offset along a, b, k
+  logic signed [12:0] term;
+  logic [1:0]         flat;              // how many of the two other offsets are 0
   assign hp     = pf_out[PixW-1 -: tvr_pkg::BpPixelW];
-  assign h_read = pf_out[6*BankW +: 6];
-  assign ctc    = (ct_q == 3'd6) ? 3'd0 : ct_q;
-  assign c_bank = pf_out[32'(ctc)*BankW +: BankW];
+  assign h_read = pf_out[BankW +: Taps];
+  assign h_base = pf_out[BankW-1:0];
   assign h_hit  = (hp.depth != 16'hFFFF);
-  assign collecting = pf_valid && h_hit && (ct_q != 3'd6);
-  assign c_have = !h_read[ctc] || rsp_valid[c_bank];
+  assign c_left = (pf_valid && h_hit) ? (active & ~coll_q) : '0;
+  assign h_done = pf_valid && (c_left == '0);
   always_comb begin
-    for (int b = 0; b < Lanes; b++)
-      rsp_pop[b] = collecting && h_read[ctc] && (c_bank == BankW'(b)) && rsp_valid[b];
+    c_took = '0;
+    co[0] = '0;
+    co[1] = '0;
+    co[2] = '0;
+    term = '0;
+    flat = '0;
+    for (int d = 0; d < 3; d++) acc_add[d] = acc_q[d];
+    for (int r = 0; r < Lanes; r++) begin
+      c_tap[r]  = '0;
+      c_have[r] = 1'b0;
+      for (int t = Taps - 1; t >= 0; t--)
+        if (c_left[t] && cls_mask[r][t]) begin
+          c_tap[r]  = TapW'(t);
+          c_have[r] = 1'b1;
+        end
+      c_bank[r] = BankW'(h_base + BankW'(r));
+      c_ok[r]   = c_have[r] && (!h_read[c_tap[r]] || rsp_valid[c_bank[r]]);
+      c_val[r]  = h_read[c_tap[r]] ? rsp_data[32'(c_bank[r])*8 +: 8] : 8'd0;
+      if (c_ok[r]) c_took[c_tap[r]] = 1'b1;
+      co[0] = off_a[c_tap[r]];
+      co[1] = off_b[c_tap[r]];
+      co[2] = off_k[c_tap[r]];
+      for (int d = 0; d < 3; d++) begin
+        flat = 2'((co[(d + 1) % 3] == 2'sd0)) + 2'((co[(d + 2) % 3] == 2'sd0));
+        term = $signed({5'd0, c_val[r]});
+        if (cfg_i.sobel) term = term <<< flat;
+        if (c_ok[r] && co[d] == 2'sd1)  acc_add[d] = acc_add[d] + term;
+        if (c_ok[r] && co[d] == -2'sd1) acc_add[d] = acc_add[d] - term;
+      end
+    end
   end
-  assign out_load = pf_valid && (!h_hit || ct_q == 3'd6) && (!out_valid_o || out_ready_i);
+  // Bank b answers the head pixel's class (b - its centre bank) mod P.
+  logic [BankW-1:0] hb_cls [Lanes];
+  always_comb begin
+    for (int b = 0; b < Lanes; b++) begin
+      hb_cls[b]  = (Lanes > 1) ? BankW'(BankW'(b) - h_base) : '0;
+      rsp_pop[b] = c_ok[hb_cls[b]] && h_read[c_tap[hb_cls[b]]] && rsp_valid[b];
+    end
+  end
+  assign out_load = h_done && (!out_valid_o || out_ready_i);
   assign pf_pop   = out_load;
 
-  // N = -(v(+1) - v(-1)) * sc' per axis.
-  logic signed [9:0]  gd [3];
-  logic signed [19:0] gn [3];
-  assign gd[0] = $signed({2'd0, val_q[1]}) - $signed({2'd0, val_q[0]});
-  assign gd[1] = $signed({2'd0, val_q[3]}) - $signed({2'd0, val_q[2]});
-  assign gd[2] = $signed({2'd0, val_q[5]}) - $signed({2'd0, val_q[4]});
-  assign gn[0] = -(gd[0] * $signed({1'b0, cfg_i.gsc_a}));
-  assign gn[1] = -(gd[1] * $signed({1'b0, cfg_i.gsc_b}));
-  assign gn[2] = -(gd[2] * $signed({1'b0, cfg_i.gsc_k}));
+  // N = -g * sc' per axis.
+  logic signed [21:0] gn [3];
+  assign gn[0] = -(acc_q[0] * $signed({1'b0, cfg_i.gsc_a}));
+  assign gn[1] = -(acc_q[1] * $signed({1'b0, cfg_i.gsc_b}));
+  assign gn[2] = -(acc_q[2] * $signed({1'b0, cfg_i.gsc_k}));
 
   logic out_valid_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      ct_q        <= '0;
+      coll_q      <= '0;
       out_valid_q <= 1'b0;
     end else begin
-      if (collecting && c_have) ct_q <= ct_q + 3'd1;
-      else if (out_load) ct_q <= '0;
+      if (out_load) coll_q <= '0;
+      else          coll_q <= coll_q | c_took;
       if (out_load) out_valid_q <= 1'b1;
       else if (out_ready_i) out_valid_q <= 1'b0;
     end
   end
   always_ff @(posedge clk_i) begin
-    if (collecting && c_have) val_q[ctc] <= h_read[ctc] ? rsp_data[32'(c_bank)*8 +: 8] : 8'd0;
+    if (out_load) for (int d = 0; d < 3; d++) acc_q[d] <= '0;
+    else          for (int d = 0; d < 3; d++) acc_q[d] <= acc_add[d];
     if (out_load) begin
       out_pixel_o <= hp;
       out_hit_o   <= h_hit;
       out_zero_o  <= !h_hit || (gn[0] == 0 && gn[1] == 0 && gn[2] == 0);
-      out_vec_o   <= h_hit ? {gn[2], gn[1], gn[0]} : '0;
+      out_vec_o   <= h_hit ? {32'(gn[2]), 32'(gn[1]), 32'(gn[0])} : '0;
     end
   end
   assign out_valid_o = out_valid_q;
@@ -245,5 +322,5 @@ module tvr_shade_gradient #(
   `TVR_ASSERT(RspFifoRoom, !fault_rsp_o)
 
   assign unused = ^{cfg_i, rsp_in_ready, rsp_empty, rsp_count, pf_count, pf_in_ready, pf_empty,
-                    g_addr, xyz_sum, tx[9:8], ty[9:8], tz[9:8], hy[9], hz[9]};
+                    h_sum, tx[9:8], ty[9:8], tz[9:8], hy[9], hz[9]};
 endmodule

@@ -137,11 +137,13 @@ module tvr_shade_normal #(
   // ---------------------------------------------------------------- C: crosses of valid pairs
   tvr_pkg::bp_pixel_t p_c_q;
   logic               v_c_q, all_c_q;
+  logic [3:0]         pv_c_q;
   logic signed [20:0] cr_c_q [12];
   always_ff @(posedge clk_i) begin
     if (en) begin
       p_c_q   <= p_b_q;
       all_c_q <= all_b_q;
+      pv_c_q  <= pv_b_q;
       for (int q = 0; q < 4; q++)
         for (int i = 0; i < 3; i++)
           cr_c_q[3*q+i] <= pv_b_q[q] ? 21'(prod_b_q[6*q+2*i]) - 21'(prod_b_q[6*q+2*i+1]) : 21'sd0;
@@ -201,10 +203,83 @@ module tvr_shade_normal #(
     end
   end
 
+  // ---------------------------------------------------------------- polygon mean
+  // D: the four triangles scaled, P_q = (sc_b sc_k, sc_k sc_a, sc_a sc_b) o cross_q (unflipped);
+  // E: the quad P5 = P1 + P2 + P3 + P4 and which polygons count (valid, non-zero); then five
+  // normalisers side by side; G: the sum of the unit normals that count, negated when V_k < 0.
+  logic signed [31:0] pm_d_q [12];
+  logic [3:0]         pv_d_q;
+  always_ff @(posedge clk_i) begin
+    if (en) begin
+      pv_d_q <= pv_c_q;
+      for (int q = 0; q < 4; q++)
+        for (int i = 0; i < 3; i++) pm_d_q[3*q+i] <= 32'(cr_c_q[3*q+i]) * 32'($signed({1'b0, scp_q[i]}));
+    end
+  end
+  logic signed [31:0] pm_e_q [15];     // polygon q (P1..P4, P5), component i at 3q + i
+  logic [4:0]         use_e_q;
+  logic signed [31:0] quad [3];
+  logic [4:0]         pm_nonzero;
+  always_comb begin
+    for (int i = 0; i < 3; i++) quad[i] = pm_d_q[i] + pm_d_q[3+i] + pm_d_q[6+i] + pm_d_q[9+i];
+    for (int q = 0; q < 4; q++) pm_nonzero[q] = (pm_d_q[3*q] != 0) || (pm_d_q[3*q+1] != 0) || (pm_d_q[3*q+2] != 0);
+    pm_nonzero[4] = (quad[0] != 0) || (quad[1] != 0) || (quad[2] != 0);
+  end
+  always_ff @(posedge clk_i) begin
+    if (en) begin
+      for (int j = 0; j < 12; j++) pm_e_q[j] <= pm_d_q[j];
+      for (int i = 0; i < 3; i++) pm_e_q[12+i] <= quad[i];
+      use_e_q <= {all_d_q, pv_d_q} & pm_nonzero;
+    end
+  end
+  logic [4:0]         pu_valid;
+  tvr_pkg::normal_t   pu [5];
+  tvr_pkg::bp_pixel_t pu_pixel;
+  logic [4:0]         pu_use;
+  for (genvar q = 0; q < 5; q++) begin : g_poly_unit
+    logic [PixW+4:0] tag_in, tag_out;
+    assign tag_in = (q == 0) ? {p_e_q, use_e_q} : '0;
+    tvr_normalize #(.InW(32), .TagW(PixW + 5)) u_normalize (
+      .clk_i, .rst_ni, .lut_wr_i, .en_i (en),
+      .in_valid_i (v_e_q && cfg_i.polygon_mean), .in_vec_i ({pm_e_q[3*q+2], pm_e_q[3*q+1], pm_e_q[3*q]}),
+      .in_tag_i (tag_in),
+      .out_valid_o (pu_valid[q]), .out_vec_o (pu[q]), .out_tag_o (tag_out)
+    );
+    if (q == 0) begin : g_tag
+      assign {pu_pixel, pu_use} = tag_out;
+    end else begin : g_no_tag
+      logic unused_tag;
+      assign unused_tag = ^tag_out;
+    end
+  end
+  tvr_pkg::bp_pixel_t p_g_q;
+  logic               v_g_q;
+  logic signed [31:0] nv_g_q [3];
+  logic signed [17:0] mean [3];
+  always_comb begin
+    for (int i = 0; i < 3; i++) mean[i] = '0;
+    for (int q = 0; q < 5; q++)
+      if (pu_use[q]) begin
+        mean[0] = mean[0] + 18'(pu[q].a);
+        mean[1] = mean[1] + 18'(pu[q].b);
+        mean[2] = mean[2] + 18'(pu[q].k);
+      end
+  end
+  always_ff @(posedge clk_i) begin
+    if (en) begin
+      p_g_q <= pu_pixel;
+      for (int i = 0; i < 3; i++) nv_g_q[i] <= (cfg_i.view_k < 0) ? -32'(mean[i]) : 32'(mean[i]);
+    end
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni)  v_g_q <= 1'b0;
+    else if (en)  v_g_q <= pu_valid[0];
+  end
+
   // ---------------------------------------------------------------- gradient
   logic               g_in_valid, g_in_ready, g_valid, g_zero, g_hit;
   tvr_pkg::bp_pixel_t g_pixel;
-  logic [59:0]        g_vec;
+  logic [95:0]        g_vec;
   assign g_in_valid = in_valid_i && cfg_i.gradient;
   tvr_shade_gradient #(
     .Lanes (Lanes), .MemAddrW (MemAddrW), .MaxOutstanding (MaxOutstanding)
@@ -223,19 +298,23 @@ module tvr_shade_normal #(
   tvr_pkg::bp_pixel_t nm_pixel, nm_in_pixel;
   tvr_pkg::normal_t   nm_out;
   tvr_pkg::shade_rec_t out_q;
-  assign f_hit  = (p_f_q.depth != 16'hFFFF);
-  assign f_zero = (nv_f_q[0] == 0) && (nv_f_q[1] == 0) && (nv_f_q[2] == 0);
   always_comb begin
     if (cfg_i.gradient) begin
       nm_in_valid = g_valid;
       nm_in_pixel = g_pixel;
-      nm_vec      = {32'($signed(g_vec[59:40])), 32'($signed(g_vec[39:20])), 32'($signed(g_vec[19:0]))};
+      nm_vec      = g_vec;
+    end else if (cfg_i.polygon_mean) begin
+      nm_in_valid = v_g_q;
+      nm_in_pixel = p_g_q;
+      nm_vec      = {nv_g_q[2], nv_g_q[1], nv_g_q[0]};
     end else begin
       nm_in_valid = v_f_q;
       nm_in_pixel = p_f_q;
       nm_vec      = {nv_f_q[2], nv_f_q[1], nv_f_q[0]};
     end
   end
+  assign f_hit  = (nm_in_pixel.depth != 16'hFFFF);
+  assign f_zero = (nm_vec == '0);
   tvr_normalize #(.InW(32), .TagW(PixW + 2)) u_normalize (
     .clk_i, .rst_ni, .lut_wr_i, .en_i (en),
     .in_valid_i (nm_in_valid), .in_vec_i (nm_vec),
@@ -259,5 +338,5 @@ module tvr_shade_normal #(
   assign out_rec_o   = out_q;
 
   logic unused;
-  assign unused = ^{cfg_i, win_in, nb.rgba, win[8*PixW +: PixW], win[6*PixW +: PixW], win[2*PixW +: PixW], win[0 +: PixW], sc_e_q[0][40:32], sc_e_q[1][40:32], sc_e_q[2][40:32]};
+  assign unused = ^{cfg_i, win_in, pu_valid[4:1], nb.rgba, win[8*PixW +: PixW], win[6*PixW +: PixW], win[2*PixW +: PixW], win[0 +: PixW], sc_e_q[0][40:32], sc_e_q[1][40:32], sc_e_q[2][40:32]};
 endmodule

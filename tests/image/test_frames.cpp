@@ -38,6 +38,25 @@ TEST_CASE("frame: shading on and off", "[image]") {
   }
 }
 
+TEST_CASE("frame: polygon-mean and sobel normals at P = 1, 4 and 8, one image", "[image]") {
+  for (const char* normals : {"polygon", "sobel"}) {
+    SECTION(normals) {
+      auto args = render({"--mode", "firsthit", "--shading", "phong", "--normals", normals, "--smooth", "3,30",
+                          "--azimuth", "35", "--elevation", "-20"});
+      const FrameRun p4 = run_frame(args);
+      args[6] = "1";  // --lanes 1
+      const FrameRun p1 = run_frame(args);
+      args[6] = "8";
+      const FrameRun p8 = run_frame(args);
+      CHECK(tvr_tb::count_differences(p1.rtl.image, p4.rtl.image) == 0);
+      CHECK(tvr_tb::count_differences(p8.rtl.image, p4.rtl.image) == 0);
+    }
+  }
+  SECTION("composite, polygon mean") {
+    run_frame(render({"--mode", "composite", "--shading", "phong", "--normals", "polygon", "--elevation", "25"}));
+  }
+}
+
 TEST_CASE("frame: views along each axis, both directions", "[image]") {
   const std::vector<std::pair<const char*, const char*>> views = {
       {"1,0,0", "0,1,0"}, {"-1,0,0", "0,1,0"}, {"0,1,0", "0,0,1"},
@@ -132,6 +151,15 @@ TEST_CASE("frame: long random memory latency, stalls, bandwidth and back-pressur
   SECTION("firsthit gradient, P = 4") {
     run_frame(render({"--mode", "firsthit", "--shading", "phong", "--normals", "gradient", "--azimuth", "30"}), slow);
   }
+  SECTION("firsthit sobel, P = 4 and P = 1; polygon mean, P = 8") {
+    auto args = render({"--mode", "firsthit", "--shading", "phong", "--normals", "sobel", "--azimuth", "-50"});
+    run_frame(args, slow);
+    args[6] = "1";  // --lanes 1
+    run_frame(args, slow);
+    args = render({"--mode", "firsthit", "--shading", "phong", "--normals", "polygon", "--azimuth", "70"});
+    args[6] = "8";
+    run_frame(args, slow);
+  }
   SECTION("composite, P = 1") {
     auto args = render({"--mode", "composite", "--azimuth", "-40", "--elevation", "10"});
     args[6] = "1";  // --lanes 1
@@ -211,6 +239,23 @@ std::string data_file(const char* name) {
 TEST_CASE("frame: engine CT, firsthit with Phong, 128x128", "[image][slow]") {
   run_frame({"render", data_file("engine.256x256x110"), "--azimuth", "30", "--elevation", "20", "--mode", "firsthit",
              "--threshold", "60", "--shading", "phong", "--viewport", "128x128", "--lanes", "4"});
+}
+
+TEST_CASE("frame: engine CT and MRI brain, polygon-mean and sobel normals, P = 1, 4 and 8", "[image][slow]") {
+  const std::string engine = data_file("engine.256x256x110"), brain = data_file("brain.256x256x109");
+  const std::vector<std::string> phong = {"--mode", "firsthit", "--shading", "phong", "--smooth", "3,30"};
+  run_frame(with({"render", engine, "--azimuth", "40", "--elevation", "25", "--threshold", "80", "--viewport", "128x128",
+                  "--lanes", "4", "--normals", "sobel"},
+                 phong));
+  run_frame(with({"render", engine, "--azimuth", "-30", "--elevation", "10", "--threshold", "80", "--viewport", "96x96",
+                  "--lanes", "8", "--normals", "polygon"},
+                 phong));
+  run_frame(with({"render", brain, "--vup", "0,0,1", "--azimuth", "90", "--threshold", "40", "--viewport", "96x96",
+                  "--lanes", "1", "--normals", "sobel"},
+                 phong));
+  run_frame(with({"render", brain, "--vup", "0,0,1", "--azimuth", "200", "--threshold", "40", "--viewport", "128x128",
+                  "--lanes", "4", "--normals", "polygon"},
+                 phong));
 }
 
 TEST_CASE("frame: MRI brain, composite and MIP, 128x128", "[image][slow]") {

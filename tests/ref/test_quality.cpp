@@ -267,11 +267,19 @@ TEST_CASE("quality: the register map refuses the options the core does not have"
   base.mode = Mode::FirstHit;
   base.shade = true;
   base.light_set = true;
-  // What the core has: polygon-sum and gradient normals on the hit voxel, the value as material.
-  for (NormalMethod m : {NormalMethod::PolygonSum, NormalMethod::Gradient}) {
+  // What the core has: every normal method on the hit voxel, the value as material; MODE
+  // bits 6 and 9 name the method (rtl/README.md).
+  const std::pair<NormalMethod, uint32_t> methods[] = {{NormalMethod::PolygonSum, 0},
+                                                       {NormalMethod::Gradient, 1u << 6},
+                                                       {NormalMethod::PolygonMean, 1u << 9},
+                                                       {NormalMethod::Sobel, (1u << 6) | (1u << 9)}};
+  for (const auto& [m, bits] : methods) {
     RenderOptions o = base;
     o.normals = m;
-    CHECK_NOTHROW(register_writes(make_frame_config(vol, view, o)));
+    std::vector<RegWrite> w;
+    CHECK_NOTHROW(w = register_writes(make_frame_config(vol, view, o)));
+    for (const RegWrite& r : w)
+      if (r.addr == reg::kMode) CHECK((r.data & ((1u << 6) | (1u << 9))) == bits);
   }
   // Opacity correction is in the TF table the host writes: the core has it.
   RenderOptions composite = base;
@@ -286,8 +294,6 @@ TEST_CASE("quality: the register map refuses the options the core does not have"
   const Refused refused[] = {
       {"--hit subvoxel", [](RenderOptions& o) { o.subvoxel = true; }},
       {"--material white", [](RenderOptions& o) { o.white_material = true; }},
-      {"--normals polygon)", [](RenderOptions& o) { o.normals = NormalMethod::PolygonMean; }},
-      {"--normals sobel", [](RenderOptions& o) { o.normals = NormalMethod::Sobel; }},
   };
   for (const Refused& r : refused) {
     RenderOptions o = base;

@@ -1,9 +1,9 @@
 // Bench of rtl/tvr_shade.sv against tvr::Shade::run (ref/src/model/shade.cpp): first-hit base planes of
 // a sphere phantom and of random volumes (hits from a straight scan along z), random height
-// fields with holes and depth jumps; polygon and gradient normals, smoothing off / 3 / 5,
+// fields with holes and depth jumps; polygon (sum and mean), gradient and sobel normals, smoothing off / 3 / 5,
 // anisotropic scales, random light and view; P-bank memory with random latency and ready,
 // random back-pressure on both streams; every output pixel compared (rgba, depth, hit); without
-// stalls, polygon frames at one pixel per cycle.
+// stalls, polygon frames at one pixel per cycle and volume normals at 1 + the largest bank class per hit pixel.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -191,9 +191,19 @@ void check(const tvr::FrameConfig& cfg, const tvr::BasePlaneImage& bp, const tvr
   compare(run_rtl(cfg, bp, vol, latency, stall, seed, &cycles), ref);
   // Polygon normals without stalls: one pixel per cycle; each window stage walks (w + H)(h + H)
   // positions (H = 1, 2) and the stages overlap, so a frame is the smoothing ring's walk plus
-  // the pipeline's fill (about 60 cycles).
-  if (stall == 0.0 && cfg.normals == tvr::NormalMethod::PolygonSum)
-    CHECK(cycles <= uint64_t(bp.w + 2) * (bp.h + 2) + 2 * (bp.w + 2) + 80);
+  // the pipeline's fill (about 60 cycles; the mean's five normalisers 10 more).
+  if (stall == 0.0 && (cfg.normals == tvr::NormalMethod::PolygonSum || cfg.normals == tvr::NormalMethod::PolygonMean))
+    CHECK(cycles <= uint64_t(bp.w + 2) * (bp.h + 2) + 2 * (bp.w + 2) + 90);
+  // Volume normals at memory latency 0 without stalls: each hit pixel 1 + the largest bank
+  // class of its taps (P = 4: gradient 3, sobel 7), each other pixel 1, plus the fill.
+  if (stall == 0.0 && latency == 0 &&
+      (cfg.normals == tvr::NormalMethod::Gradient || cfg.normals == tvr::NormalMethod::Sobel)) {
+    uint64_t hits = 0;
+    for (const auto& p : bp.px) hits += p.hit();
+    const uint64_t per_hit = cfg.normals == tvr::NormalMethod::Sobel ? 8 : 4;
+    INFO("cycles " << cycles << ", hit pixels " << hits << " of " << bp.px.size());
+    CHECK(cycles <= hits * per_hit + (bp.px.size() - hits) + 2 * (bp.w + 2) + 90);
+  }
 }
 
 }  // namespace
@@ -222,6 +232,34 @@ TEST_CASE("tvr_shade: gradient normals through the memory port equal the referen
     cfg.smooth_k = std::array<uint32_t, 3>{0, 3, 5}[iter % 3];
     INFO("iteration " << iter << " smooth " << cfg.smooth_k);
     check(cfg, bp, vol, iter < 2 ? 0 : 3 + 5 * iter, iter < 2 ? 0.0 : 0.3, 20 + iter);
+  }
+}
+
+TEST_CASE("tvr_shade: polygon normals as the mean of unit polygon normals equal the reference", "[rtl]") {
+  std::mt19937 rng(6);
+  const auto vol = sphere(20);
+  const auto bp_sphere = scan_z(vol, 100);
+  for (int iter = 0; iter < 6; ++iter) {
+    const bool field = iter % 2;
+    const auto bp = field ? height_field(rng, 9 + rng() % 30, 5 + rng() % 20) : bp_sphere;
+    auto cfg = shade_cfg(rng, vol, bp.w, bp.h);
+    cfg.normals = tvr::NormalMethod::PolygonMean;
+    cfg.smooth_k = std::array<uint32_t, 3>{0, 3, 5}[iter % 3];
+    INFO("iteration " << iter << " smooth " << cfg.smooth_k << " bp " << bp.w << "x" << bp.h);
+    check(cfg, bp, vol, 0, iter < 2 ? 0.0 : 0.3, 60 + iter);
+  }
+}
+
+TEST_CASE("tvr_shade: sobel normals through the memory port equal the reference", "[rtl]") {
+  std::mt19937 rng(7);
+  for (int iter = 0; iter < 6; ++iter) {
+    const auto vol = iter % 2 ? sphere(18) : tvr_bench::random_volume(rng, 12 + rng() % 8, 10 + rng() % 8, 10 + rng() % 8);
+    const auto bp = scan_z(vol, iter % 2 ? 100 : 200);
+    auto cfg = shade_cfg(rng, vol, bp.w, bp.h);
+    cfg.normals = tvr::NormalMethod::Sobel;
+    cfg.smooth_k = std::array<uint32_t, 3>{0, 3, 5}[iter % 3];
+    INFO("iteration " << iter << " smooth " << cfg.smooth_k);
+    check(cfg, bp, vol, iter < 2 ? 0 : 3 + 5 * iter, iter < 2 ? 0.0 : 0.3, 70 + iter);
   }
 }
 
@@ -254,7 +292,8 @@ TEST_CASE("tvr_shade: full-width base planes, every option, long latency", "[rtl
   for (int iter = 0; iter < 6; ++iter) {
     const auto bp = iter % 2 ? scan_z(vol, 100) : height_field(rng, 64, 40);
     auto cfg = shade_cfg(rng, vol, bp.w, bp.h);
-    cfg.normals = iter >= 3 ? tvr::NormalMethod::Gradient : tvr::NormalMethod::PolygonSum;
+    cfg.normals = std::array<tvr::NormalMethod, 4>{tvr::NormalMethod::PolygonSum, tvr::NormalMethod::PolygonMean,
+                                                   tvr::NormalMethod::Gradient, tvr::NormalMethod::Sobel}[iter % 4];
     cfg.smooth_k = std::array<uint32_t, 3>{0, 3, 5}[iter % 3];
     check(cfg, bp, vol, 25, 0.3, 50 + iter);
   }

@@ -46,10 +46,6 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
   // Options of the reference the core does not have yet: no register bit can ask for them.
   if (c.op == Op::Render && c.white_material) throw Error("register map: the core has no white material (--material white)");
   if (c.op == Op::Render && c.subvoxel) throw Error("register map: the core has no sub-voxel hit position (--hit subvoxel)");
-  if (c.op == Op::Render && c.shade && c.normals == NormalMethod::PolygonMean)
-    throw Error("register map: the core has no mean-of-unit-normals polygon method (--normals polygon); it has polygon-sum");
-  if (c.op == Op::Render && c.shade && c.normals == NormalMethod::Sobel)
-    throw Error("register map: the core has no 3x3x3 Sobel gradient (--normals sobel)");
   put(reg::kOp, field("op", uint64_t(c.op), 1));
   put(reg::kVolDims, dim_m1("dims.x", c.dims[0]) | (dim_m1("dims.y", c.dims[1]) << 8) | (dim_m1("dims.z", c.dims[2]) << 16));
   put(reg::kVolSy, field("stride_y", c.stride_y, 17));
@@ -66,8 +62,9 @@ std::vector<RegWrite> register_writes(const FrameConfig& c) {
   put(reg::kBpJ0, field("j0", c.j0, 16, true));
   put(reg::kBpSize, field("bp_w", c.bp_w, 16) | (field("bp_h", c.bp_h, 16) << 16));
   put(reg::kMode, field("mode", uint64_t(c.mode), 3) | (uint32_t(c.leap) << 4) | (uint32_t(c.shade) << 5) |
-                      (uint32_t(c.normals == NormalMethod::Gradient) << 6) | (uint32_t(c.bilinear) << 7) |
-                      (uint32_t(c.trilinear) << 8) | (field("smooth_k", c.smooth_k, 4) << 12) |
+                      (uint32_t(c.normals == NormalMethod::Gradient || c.normals == NormalMethod::Sobel) << 6) |
+                      (uint32_t(c.bilinear) << 7) | (uint32_t(c.trilinear) << 8) |
+                      (uint32_t(c.normals == NormalMethod::PolygonMean || c.normals == NormalMethod::Sobel) << 9) | (field("smooth_k", c.smooth_k, 4) << 12) |
                       (field("max_jump", c.max_jump, 4) << 16));
   put(reg::kThreshold, field("threshold", c.threshold, 8));
   put(reg::kOpacity, field("opacity_limit", c.opacity_limit, 17));
