@@ -1,11 +1,12 @@
 // tvr_shade: the shading pipeline on the base-plane image (ref/README.md section 8).
 //   Twin of tvr::Shade (ref/include/tvr/shade.h, ref/src/model/shade.cpp).
-//   in -> skid -> tvr_shade_normal (3x3 window, polygon normals, or gradient normals through
-//   the memory port; tvr_normalize) -> skid -> tvr_shade_smooth (5x5 window, KxK smoothing,
+//   in -> skid -> tvr_shade_normal (3x3 window, polygon-sum or polygon-mean normals, or
+//   gradient or sobel normals through the memory port; tvr_normalize) -> skid -> tvr_shade_smooth (5x5 window, KxK smoothing,
 //   tvr_normalize; smooth_k = 0: a wire) -> skid -> tvr_shade_phong (Phong, spec LUT) -> out.
 //   Same pixel count and order out as in. Shading is on when cfg.shade and the mode is
 //   firsthit or composite; otherwise in is wired to out (no state, no memory requests).
-//   Every stage takes one pixel per cycle (gradient normals: about 7 cycles per hit pixel);
+//   Every stage takes one pixel per cycle (volume normals: 1 + the largest bank class of the
+//   taps per hit pixel, see tvr_shade_gradient);
 //   the skid registers cut the ready chain between the stages. A frame costs about
 //   (bp_w + 2) x (bp_h + 2) cycles; the first pixel leaves about 2 rows + 50 cycles after it
 //   entered (see rtl/README.md).

@@ -1,5 +1,6 @@
-// tvr_shade_normal: unit normals of the base-plane pixels, five-polygon or gradient
-//   (ref/README.md section 8, "Neighbours", "Five-polygon normal", "Gradient normal").
+// tvr_shade_normal: unit normals of the base-plane pixels, five-polygon (sum or mean of unit
+//   normals), gradient or sobel (ref/README.md section 8, "Neighbours", "Five-polygon normals",
+//   "Gradient normal", "Sobel normal").
 //   Twin of tvr::Shade::normals (ref/src/model/shade.cpp).
 //   in : base-plane pixels, raster order, valid/ready
 //   out: shade_rec_t {pixel, n}, raster order, valid/ready; n = 0 for a pixel without a hit,
@@ -10,10 +11,13 @@
 //   sum times the per-frame factors +-sc_b sc_k, +-sc_k sc_a, +-sc_a sc_b ((sc o D) x (sc o D')
 //   = (sc_b sc_k, sc_k sc_a, sc_a sc_b) o (D x D'); the sign is V_k's); F doubled when all four
 //   neighbours are valid (the quad term equals the sum of the four triangles), int32.
-//   Gradient: tvr_shade_gradient (6 voxel reads per hit pixel, about 7 cycles per hit pixel).
+//   Polygon mean (cfg polygon_mean): after C, each triangle times the unsigned factors, the
+//   quad as their sum, five tvr_normalize side by side, the sum of the unit normals of the
+//   valid non-zero polygons, negated when V_k < 0 (9 cycles more).
+//   Gradient, sobel: tvr_shade_gradient (6 or 26 voxel reads per hit pixel).
 //   Then tvr_normalize (9 stages) and the output register. Polygon: one pixel per cycle,
 //   (bp_w + 1) x (bp_h + 1) cycles a frame; from an input pixel to the record of the pixel
-//   it completes (the one up and left) 2 + 6 + 9 + 1 = 18 cycles.
+//   it completes (the one up and left) 2 + 6 + 9 + 1 = 18 cycles (mean 27).
 module tvr_shade_normal #(
   parameter int unsigned Lanes = 4,
   parameter int unsigned MemAddrW = 24,

@@ -171,7 +171,8 @@ std::vector<std::string> draw_frame(uint64_t seed, const SoakOptions& so, uint32
     if (d.chance(0.3)) a.insert(a.end(), {"--template", "projections"});
     if ((mode == "firsthit" || mode == "composite") && d.chance(0.6)) {
       a.insert(a.end(), {"--shading", "phong"});
-      if (d.chance(0.4)) a.insert(a.end(), {"--normals", "gradient"});
+      if (d.chance(0.6))
+        a.insert(a.end(), {"--normals", d.pick(std::vector<std::string>{"gradient", "polygon", "sobel", "polygon-sum"})});
       if (d.chance(0.5)) a.insert(a.end(), {"--smooth", std::to_string(d.chance(0.5) ? 3 : 5) + "," + fmt(d.real(5, 90), 1)});
       if (d.chance(0.5)) {
         double l[3];
