@@ -272,7 +272,7 @@ module tvr_shade_normal #(
   always_ff @(posedge clk_i) begin
     if (en) begin
       p_g_q <= pu_pixel;
-      for (int i = 0; i < 3; i++) nv_g_q[i] <= (cfg_i.view_k < 0) ? -32'(mean[i]) : 32'(mean[i]);
+      for (int i = 0; i < 3; i++) nv_g_q[i] <= (cfg_i.view_k < 0) ? -(32'(mean[i])) : 32'(mean[i]);
     end
   end
   always_ff @(posedge clk_i or negedge rst_ni) begin
