@@ -76,7 +76,7 @@ module tvr_shade_gradient #(
   tvr_pkg::bp_pixel_t ip_q;
   logic signed [9:0]  hx_q, hy_q, hz_q;  // the hit voxel (x, y, z)
   logic [BankW-1:0]   base_q;            // its bank
-  logic [41:0]        ay_q, az_q;        // SY * y, SZ * z
+  logic [MemAddrW-1:0] ay_q, az_q;       // SY * y, SZ * z (word addresses wrap at 2^MemAddrW)
   logic               pf_push, pf_full, pf_valid, pf_pop;
   logic [PixW-1:0]    pf_in, pf_out;
   logic               in_hit;
@@ -99,11 +99,11 @@ module tvr_shade_gradient #(
   logic [TapW-1:0]    i_tap [Lanes];
   logic [Lanes-1:0]   i_have, i_in, i_fire;
   logic [BankW-1:0]   i_bank [Lanes];
-  logic [41:0]        i_addr [Lanes];
+  logic [MemAddrW-1:0] i_addr [Lanes];
   logic [Taps-1:0]    i_sent;
   logic signed [1:0]  ox, oy, oz;
   logic signed [9:0]  tx, ty, tz;
-  logic [41:0]        ay_t, az_t;
+  logic [MemAddrW-1:0] ay_t, az_t;
   logic [Lanes-1:0]   room;
   logic [OutW-1:0]    outst_q [Lanes];
   always_comb begin
@@ -135,12 +135,12 @@ module tvr_shade_gradient #(
       tx = hx_q + 10'(ox);
       ty = hy_q + 10'(oy);
       tz = hz_q + 10'(oz);
-      ay_t = (oy == 2'sd0) ? ay_q : (oy == 2'sd1) ? ay_q + 42'(cfg_i.stride_y) : ay_q - 42'(cfg_i.stride_y);
-      az_t = (oz == 2'sd0) ? az_q : (oz == 2'sd1) ? az_q + 42'(cfg_i.stride_z) : az_q - 42'(cfg_i.stride_z);
+      ay_t = (oy == 2'sd0) ? ay_q : (oy == 2'sd1) ? ay_q + MemAddrW'(cfg_i.stride_y) : ay_q - MemAddrW'(cfg_i.stride_y);
+      az_t = (oz == 2'sd0) ? az_q : (oz == 2'sd1) ? az_q + MemAddrW'(cfg_i.stride_z) : az_q - MemAddrW'(cfg_i.stride_z);
       i_in[r]   = (tx >= 0) && (tx <= $signed({2'd0, cfg_i.nx_m1})) && (ty >= 0) &&
                   (ty <= $signed({2'd0, cfg_i.ny_m1})) && (tz >= 0) && (tz <= $signed({2'd0, cfg_i.nz_m1}));
       i_bank[r] = BankW'(base_q + BankW'(r));
-      i_addr[r] = (42'(tx[7:0]) >> LgP) + ay_t + az_t;
+      i_addr[r] = (MemAddrW'(tx[7:0]) >> LgP) + ay_t + az_t;
       i_fire[r] = busy_q && i_have[r] && (!i_in[r] || (mc_req_ready_i[i_bank[r]] && room[i_bank[r]]));
       if (i_fire[r]) i_sent[i_tap[r]] = 1'b1;
     end
@@ -151,7 +151,7 @@ module tvr_shade_gradient #(
     for (int b = 0; b < Lanes; b++) begin
       b_cls[b] = (Lanes > 1) ? BankW'(BankW'(b) - base_q) : '0;
       mc_req_valid_o[b] = busy_q && i_have[b_cls[b]] && i_in[b_cls[b]] && room[b];
-      mc_req_addr_o[b*MemAddrW +: MemAddrW] = i_addr[b_cls[b]][MemAddrW-1:0];
+      mc_req_addr_o[b*MemAddrW +: MemAddrW] = i_addr[b_cls[b]];
     end
   end
 
@@ -190,8 +190,8 @@ module tvr_shade_gradient #(
       hy_q   <= hy;
       hz_q   <= hz;
       base_q <= (Lanes > 1) ? h_sum[BankW-1:0] : '0;
-      ay_q   <= 42'(cfg_i.stride_y) * 42'(hy[8:0]);
-      az_q   <= 42'(cfg_i.stride_z) * 42'(hz[8:0]);
+      ay_q   <= MemAddrW'(cfg_i.stride_y) * MemAddrW'(hy[8:0]);
+      az_q   <= MemAddrW'(cfg_i.stride_z) * MemAddrW'(hz[8:0]);
       pend_q <= active;
       read_q <= '0;
     end else begin
