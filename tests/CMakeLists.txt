@@ -35,7 +35,7 @@ endif()
 # Every command shown in a README runs (examples), names only real flags (synopses) or real
 # make targets, and the README's help block is `tvr --help` (tests/docs/readme_commands.py).
 set(_readme_bins --bin tvr=$<TARGET_FILE:tvr>)
-foreach(_prog tvr-sim tvr-soak)
+foreach(_prog tvr-sim tvr-soak tvr-sim-ulx3s)
   if(TARGET ${_prog})
     list(APPEND _readme_bins --bin ${_prog}=$<TARGET_FILE:${_prog}>)
   endif()
