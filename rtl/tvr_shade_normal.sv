@@ -237,7 +237,8 @@ module tvr_shade_normal #(
     end
   end
   logic [4:0]         pu_valid;
-  tvr_pkg::normal_t   pu [5];
+  logic [4:0][tvr_pkg::NormalW-1:0] pu;  // the five unit normals, normal_t each (packed: Yosys reads unpacked struct arrays on ports as 1 bit)
+  tvr_pkg::normal_t   pu_unit;
   tvr_pkg::bp_pixel_t pu_pixel;
   logic [4:0]         pu_use;
   for (genvar q = 0; q < 5; q++) begin : g_poly_unit
@@ -262,12 +263,15 @@ module tvr_shade_normal #(
   logic signed [17:0] mean [3];
   always_comb begin
     for (int i = 0; i < 3; i++) mean[i] = '0;
-    for (int q = 0; q < 5; q++)
+    pu_unit = '0;
+    for (int q = 0; q < 5; q++) begin
+      pu_unit = pu[q];
       if (pu_use[q]) begin
-        mean[0] = mean[0] + 18'(pu[q].a);
-        mean[1] = mean[1] + 18'(pu[q].b);
-        mean[2] = mean[2] + 18'(pu[q].k);
+        mean[0] = mean[0] + 18'(pu_unit.a);
+        mean[1] = mean[1] + 18'(pu_unit.b);
+        mean[2] = mean[2] + 18'(pu_unit.k);
       end
+    end
   end
   always_ff @(posedge clk_i) begin
     if (en) begin
