@@ -237,7 +237,8 @@ module tvr_shade_normal #(
     end
   end
   logic [4:0]         pu_valid;
-  logic [4:0][tvr_pkg::NormalW-1:0] pu;  // the five unit normals, normal_t each (packed: Yosys reads unpacked struct arrays on ports as 1 bit)
+  localparam int unsigned NW = tvr_pkg::NormalW;
+  logic [5*NW-1:0]    pu;  // the five unit normals, normal_t each (one vector: Yosys reads unpacked struct arrays on ports as 1 bit)
   tvr_pkg::normal_t   pu_unit;
   tvr_pkg::bp_pixel_t pu_pixel;
   logic [4:0]         pu_use;
@@ -248,7 +249,7 @@ module tvr_shade_normal #(
       .clk_i, .rst_ni, .lut_wr_i, .en_i (en),
       .in_valid_i (v_e_q && cfg_i.polygon_mean), .in_vec_i ({pm_e_q[3*q+2], pm_e_q[3*q+1], pm_e_q[3*q]}),
       .in_tag_i (tag_in),
-      .out_valid_o (pu_valid[q]), .out_vec_o (pu[q]), .out_tag_o (tag_out)
+      .out_valid_o (pu_valid[q]), .out_vec_o (pu[q*NW +: NW]), .out_tag_o (tag_out)
     );
     if (q == 0) begin : g_tag
       assign {pu_pixel, pu_use} = tag_out;
@@ -265,7 +266,7 @@ module tvr_shade_normal #(
     for (int i = 0; i < 3; i++) mean[i] = '0;
     pu_unit = '0;
     for (int q = 0; q < 5; q++) begin
-      pu_unit = pu[q];
+      pu_unit = pu[q*NW +: NW];
       if (pu_use[q]) begin
         mean[0] = mean[0] + 18'(pu_unit.a);
         mean[1] = mean[1] + 18'(pu_unit.b);
